@@ -1,0 +1,9 @@
+# puttkin_set_warnings(<target>): the project's warning set, errors when PUTTKIN_WARNINGS_AS_ERRORS.
+function(puttkin_set_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                         -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast
+                         -Woverloaded-virtual)
+  if(PUTTKIN_WARNINGS_AS_ERRORS)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()

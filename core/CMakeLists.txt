@@ -1,0 +1,37 @@
+# puttkin_core: the Qt-free heart of Puttkin. Links only Eigen, Ceres, NLopt and json.
+add_library(puttkin_core STATIC
+  data/imu_recording.h
+  data/marker_recording.h
+  data/provenance.h
+  data/recordings.cpp
+  io/atomic_file.cpp
+  io/atomic_file.h
+  io/c3d_reader.cpp
+  io/c3d_writer.cpp
+  io/csv_table_writer.cpp
+  io/csv_table_writer.h
+  io/file_format.cpp
+  io/file_format.h
+  io/imu_readers.h
+  io/imu_timebase.cpp
+  io/imu_timebase.h
+  io/marker_readers.h
+  io/marker_writers.h
+  io/numeric_table_reader.cpp
+  io/read_error.cpp
+  io/read_error.h
+  io/text.cpp
+  io/text.h
+  io/vicon_csv_reader.cpp
+  io/vicon_csv_writer.cpp
+  io/xsens_dot_reader.cpp
+  io/xsens_mt_manager_reader.cpp
+)
+add_library(Puttkin::core ALIAS puttkin_core)
+target_include_directories(puttkin_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(puttkin_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(puttkin_core PUBLIC PUTTKIN_VERSION="${PROJECT_VERSION}")
+set_target_properties(puttkin_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+puttkin_set_warnings(puttkin_core)
