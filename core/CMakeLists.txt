@@ -6,8 +6,10 @@ add_library(puttkin_core STATIC
   data/recordings.cpp
   io/atomic_file.cpp
   io/atomic_file.h
+  io/c3d_format.h
   io/c3d_reader.cpp
   io/c3d_writer.cpp
+  io/c3d_writer.h
   io/csv_table_writer.cpp
   io/csv_table_writer.h
   io/file_format.cpp
@@ -19,6 +21,8 @@ add_library(puttkin_core STATIC
   io/marker_writers.h
   io/numeric_table_reader.cpp
   io/read_error.cpp
+  io/recording_summary.cpp
+  io/recording_summary.h
   io/read_error.h
   io/text.cpp
   io/text.h

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# One entry point for a fresh Debian 12 machine:
+#   scripts/puttkin.sh run    install what is missing, build, start the main job
+#   scripts/puttkin.sh test   install what is missing, build, run the whole test suite
+# Safe to run again: installs only missing packages, builds incrementally (ccache).
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$here"
+
+# Debian 12 packages the build, the tests and the packaging need.
+packages=(
+  cmake ninja-build g++ ccache pkg-config file dpkg-dev
+  libeigen3-dev libceres-dev libnlopt-cxx-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  qtbase5-dev libqt5charts5-dev libqt5svg5-dev libqt5opengl5-dev
+  libvtk9-dev libvtk9-qt-dev
+  xvfb xauth poppler-utils
+)
+
+install_missing_packages() {
+  local missing=()
+  for package in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
+      missing+=("$package")
+  done
+  if ((${#missing[@]})); then
+    echo "== installing ${#missing[@]} missing Debian packages: ${missing[*]}"
+    local sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
+      "${missing[@]}" >/dev/null
+  fi
+}
+
+build() {
+  local preset="$1"
+  echo "== configuring and building preset '$preset'"
+  cmake --preset "$preset" >/dev/null
+  cmake --build --preset "$preset" -- -j"$(nproc)"
+}
+
+run_main_job() {
+  local cli="build/release/app/cli/puttkin-cli"
+  echo "== puttkin-cli inspect on the bundled sample files"
+  for sample in resources/samples/*; do
+    case "$sample" in *.md) continue ;; esac
+    "$cli" inspect "$sample"
+    echo
+  done
+}
+
+run_tests() {
+  echo "== test suite (release build)"
+  ctest --preset release
+  echo "== core and CLI tests under AddressSanitizer + UndefinedBehaviorSanitizer"
+  build asan
+  ctest --preset asan
+}
+
+command="${1:-}"
+case "$command" in
+  run)
+    install_missing_packages
+    build release
+    run_main_job
+    ;;
+  test)
+    install_missing_packages
+    build release
+    run_tests
+    ;;
+  *)
+    echo "usage: scripts/puttkin.sh run|test" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,36 @@
+find_package(GTest 1.12 REQUIRED)
+include(GoogleTest)
+
+# Unit tests of the core (no display needed). Real files from PUTTKIN_EXTERNAL_DATA_DIR are
+# read when present; those tests skip with a message when the folder is absent.
+add_executable(puttkin_core_tests
+  core/test_atomic_file.cpp
+  core/test_c3d_reader.cpp
+  core/test_c3d_writer.cpp
+  core/test_csv_table_writer.cpp
+  core/test_file_format.cpp
+  core/test_imu_timebase.cpp
+  core/test_malformed_inputs.cpp
+  core/test_numeric_table_reader.cpp
+  core/test_recording_summary.cpp
+  core/test_text.cpp
+  core/test_vicon_csv_reader.cpp
+  core/test_vicon_csv_writer.cpp
+  core/test_xsens_dot_reader.cpp
+  core/test_xsens_mt_manager_reader.cpp
+  test_support.h
+)
+target_include_directories(puttkin_core_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(puttkin_core_tests PRIVATE
+  PUTTKIN_EXTERNAL_DATA_DIR="${PUTTKIN_EXTERNAL_DATA_DIR}")
+target_link_libraries(puttkin_core_tests PRIVATE puttkin_core GTest::gtest GTest::gtest_main)
+gtest_discover_tests(puttkin_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(fuzz)
+add_subdirectory(cli)
+if(PUTTKIN_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
+if(PUTTKIN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

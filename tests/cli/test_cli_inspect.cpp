@@ -1,0 +1,109 @@
+// puttkin-cli inspect, run as a separate process the way scripts run it.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+#include "tests/test_support.h"
+
+namespace {
+
+struct ProcessResult {
+  int exitCode = -1;
+  std::string out;  ///< stdout
+  std::string err;  ///< stderr
+};
+
+ProcessResult runCli(const std::string& arguments) {
+  const auto errPath = std::filesystem::temp_directory_path() /
+                       ("puttkin_cli_err_" + std::to_string(::getpid()) + ".txt");
+  const std::string command =
+      std::string(PUTTKIN_CLI_PATH) + " " + arguments + " 2>" + errPath.string();
+  ProcessResult result;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return result;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.out.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream errFile(errPath);
+  result.err.assign(std::istreambuf_iterator<char>(errFile), std::istreambuf_iterator<char>());
+  std::filesystem::remove(errPath);
+  return result;
+}
+
+std::string sample(const std::string& name) {
+  return std::string(PUTTKIN_SAMPLES_DIR) + "/" + name;
+}
+
+TEST(CliInspect, DescribesTheBundledImuSampleAsJson) {
+  const ProcessResult result = runCli("inspect --json " + sample("shaft_imu_mtmanager.txt"));
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const auto json = nlohmann::json::parse(result.out);
+  EXPECT_EQ(json["schema"], "puttkin-inspect/1");
+  EXPECT_EQ(json["format"], "xsens-mt-manager");
+  EXPECT_EQ(json["kind"], "imu");
+  EXPECT_NEAR(json["rate_hz"].get<double>(), 100.0, 1e-9);
+  EXPECT_EQ(json["rate_source"], "SampleTimeFine");
+  EXPECT_EQ(json["samples"], 400);
+  EXPECT_NEAR(json["duration_s"].get<double>(), 3.99, 1e-9);
+  EXPECT_EQ(json["dropped_packets"], 0);
+  EXPECT_EQ(json["channels"], nlohmann::json({"accelerometer", "gyroscope"}));
+}
+
+TEST(CliInspect, DescribesTheBundledMarkerSampleAsText) {
+  const ProcessResult result = runCli("inspect " + sample("putter_markers_nexus.csv"));
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_NE(result.out.find("vicon-nexus-csv"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("frames:    400"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("putter:plate1"), std::string::npos) << result.out;
+}
+
+TEST(CliInspect, MissingFileFailsWithTheReasonOnStderr) {
+  const ProcessResult result = runCli("inspect /nonexistent/file.txt");
+  EXPECT_NE(result.exitCode, 0);
+  EXPECT_TRUE(result.out.empty());
+  EXPECT_NE(result.err.find("/nonexistent/file.txt"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("cannot open"), std::string::npos) << result.err;
+}
+
+TEST(CliInspect, MalformedFileFailsNamingTheLine) {
+  const auto path = std::filesystem::temp_directory_path() / "puttkin_cli_bad.txt";
+  {
+    std::ofstream out(path);
+    out << "// Update Rate: 100.0Hz\nPacketCounter\tAcc_X\tAcc_Y\tAcc_Z\n1\t0\t0\t9.81\n2\t0\tabc\t9.81\n";
+  }
+  const ProcessResult result = runCli("inspect " + path.string());
+  std::filesystem::remove(path);
+  EXPECT_EQ(result.exitCode, 1);
+  EXPECT_NE(result.err.find(":4:"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("'abc'"), std::string::npos) << result.err;
+}
+
+TEST(CliInspect, FileWithoutClockNeedsTheRateOption) {
+  const auto file = puttkin::test::externalData(
+      "opensim-core/xsens/MT_01200454_000-000_00B40DE4.txt");
+  PUTTKIN_REQUIRE_EXTERNAL(file);
+  const ProcessResult without = runCli("inspect " + file.string());
+  EXPECT_NE(without.exitCode, 0);
+  EXPECT_NE(without.err.find("--rate"), std::string::npos) << without.err;
+  const ProcessResult with = runCli("inspect --json --rate 100 " + file.string());
+  ASSERT_EQ(with.exitCode, 0) << with.err;
+  EXPECT_EQ(nlohmann::json::parse(with.out)["rate_source"], "user");
+}
+
+TEST(CliInspect, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(runCli("inspect").exitCode, 2);
+  EXPECT_EQ(runCli("inspect --rate fast x.txt").exitCode, 2);
+  EXPECT_EQ(runCli("no-such-command").exitCode, 2);
+  EXPECT_EQ(runCli("--version").exitCode, 0);
+}
+
+}  // namespace
