@@ -1,4 +1,5 @@
-# puttkin_core: the Qt-free heart of Puttkin. Links only Eigen, Ceres, NLopt and json.
+# puttkin_core: the Qt-free heart of Puttkin. Links only Eigen, Ceres, NLopt and json;
+# no Qt or VTK type may appear in its headers (docs/ARCHITECTURE.md).
 add_library(puttkin_core STATIC
   data/imu_recording.h
   data/marker_recording.h
@@ -17,6 +18,7 @@ add_library(puttkin_core STATIC
   io/imu_readers.h
   io/imu_timebase.cpp
   io/imu_timebase.h
+  io/imu_writers.h
   io/marker_readers.h
   io/marker_writers.h
   io/numeric_table_reader.cpp
@@ -30,12 +32,23 @@ add_library(puttkin_core STATIC
   io/vicon_csv_writer.cpp
   io/xsens_dot_reader.cpp
   io/xsens_mt_manager_reader.cpp
+  io/xsens_mt_manager_writer.cpp
+  model/calibration.cpp
+  model/calibration.h
+  model/putter_model.cpp
+  model/putter_model.h
+  model/putter_model_json.cpp
+  model/putter_model_json.h
+  sim/quintic.cpp
+  sim/quintic.h
+  sim/stroke_motion.cpp
+  sim/stroke_motion.h
 )
 add_library(Puttkin::core ALIAS puttkin_core)
 target_include_directories(puttkin_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(puttkin_core
-  PUBLIC Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json)
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE Ceres::ceres)
 target_compile_definitions(puttkin_core PUBLIC PUTTKIN_VERSION="${PROJECT_VERSION}")
 set_target_properties(puttkin_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 puttkin_set_warnings(puttkin_core)

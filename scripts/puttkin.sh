@@ -15,22 +15,26 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   qtbase5-dev libqt5charts5-dev libqt5svg5-dev libqt5opengl5-dev
   libvtk9-dev libvtk9-qt-dev
-  xvfb xauth poppler-utils
+  xvfb xauth poppler-utils locales
 )
 
 install_missing_packages() {
-  local missing=()
+  local missing=() sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
   for package in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
       missing+=("$package")
   done
   if ((${#missing[@]})); then
     echo "== installing ${#missing[@]} missing Debian packages: ${missing[*]}"
-    local sudo=""
-    [ "$(id -u)" -eq 0 ] || sudo="sudo"
     $sudo apt-get update -qq
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
       "${missing[@]}" >/dev/null
+  fi
+  # The tests check that files use '.' as decimal separator even under a comma locale.
+  if ! locale -a 2>/dev/null | grep -qi '^de_DE\.utf-\?8$'; then
+    echo "== generating the de_DE.UTF-8 locale for the locale tests"
+    $sudo localedef -i de_DE -f UTF-8 de_DE.UTF-8 || echo "(could not generate de_DE.UTF-8; those tests will skip)"
   fi
 }
 

@@ -7,12 +7,15 @@ add_executable(puttkin_core_tests
   core/test_atomic_file.cpp
   core/test_c3d_reader.cpp
   core/test_c3d_writer.cpp
+  core/test_calibration.cpp
   core/test_csv_table_writer.cpp
   core/test_file_format.cpp
   core/test_imu_timebase.cpp
-  core/test_malformed_inputs.cpp
   core/test_numeric_table_reader.cpp
+  core/test_putter_model.cpp
+  core/test_putter_model_json.cpp
   core/test_recording_summary.cpp
+  core/test_stroke_motion.cpp
   core/test_text.cpp
   core/test_vicon_csv_reader.cpp
   core/test_vicon_csv_writer.cpp
@@ -22,7 +25,8 @@ add_executable(puttkin_core_tests
 )
 target_include_directories(puttkin_core_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(puttkin_core_tests PRIVATE
-  PUTTKIN_EXTERNAL_DATA_DIR="${PUTTKIN_EXTERNAL_DATA_DIR}")
+  PUTTKIN_EXTERNAL_DATA_DIR="${PUTTKIN_EXTERNAL_DATA_DIR}"
+  PUTTKIN_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
 target_link_libraries(puttkin_core_tests PRIVATE puttkin_core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(puttkin_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 

@@ -22,8 +22,7 @@ TEST(DetectFormat, FromContentNotName) {
   EXPECT_EQ(detectFormat("Devices,,,\n2000,,,\n\nTrajectories\n"), FileFormat::ViconNexusCsv);
   EXPECT_EQ(detectFormat("0.00 0 0 9.81 0 0 0\n"), FileFormat::NumericTable);
   EXPECT_EQ(detectFormat("0.00,0,0,9.81,0,0,0\n"), FileFormat::NumericTable);
-  EXPECT_EQ(detectFormat("time_s,acc_x,acc_y,acc_z,gyr_x,gyr_y,gyr_z\n"),
-            FileFormat::NumericTable);
+  EXPECT_EQ(detectFormat("time_s,acc_x,acc_y,acc_z,gyr_x,gyr_y,gyr_z\n"), FileFormat::NumericTable);
   EXPECT_EQ(detectFormat(std::string("\x02\x50", 2) + std::string(510, '\0')), FileFormat::C3d);
   EXPECT_EQ(detectFormat("hello world\n"), FileFormat::Unknown);
   EXPECT_EQ(detectFormat(""), FileFormat::Unknown);

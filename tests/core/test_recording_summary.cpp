@@ -39,7 +39,8 @@ TEST(RecordingSummary, ImuJsonCarriesTheContractKeys) {
   EXPECT_EQ(json["nan_samples"], 1);
   EXPECT_EQ(json["dropped_packets"], 1);
   ASSERT_EQ(json["warnings"].size(), 1u);
-  EXPECT_EQ(json["warnings"][0], "line 7: 1 packet dropped before sample 2, filled by interpolation");
+  EXPECT_EQ(json["warnings"][0],
+            "line 7: 1 packet dropped before sample 2, filled by interpolation");
 }
 
 TEST(RecordingSummary, MarkerSummaryCountsGaps) {

@@ -12,7 +12,9 @@ namespace puttkin::io {
 namespace {
 
 TEST(SplitLines, HandlesLfCrlfCrBomAndMissingFinalNewline) {
-  const auto lines = splitLines("\xEF\xBB\xBF" "a\r\nb\nc\rd");
+  const auto lines = splitLines(
+      "\xEF\xBB\xBF"
+      "a\r\nb\nc\rd");
   ASSERT_EQ(lines.size(), 4u);
   EXPECT_EQ(lines[0].text, "a");
   EXPECT_EQ(lines[1].text, "b");
