@@ -31,6 +31,9 @@ include(cmake/PuttkinWarnings.cmake)
 if(PUTTKIN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen switches to its own aligned malloc under ASan, while Debian's (uninstrumented)
+  # libceres frees Eigen buffers with plain free(): keep one allocation scheme on both sides.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
