@@ -11,6 +11,8 @@ add_executable(puttkin_core_tests
   core/test_csv_table_writer.cpp
   core/test_file_format.cpp
   core/test_imu_timebase.cpp
+  core/test_imu_writers.cpp
+  core/test_malformed_inputs.cpp
   core/test_numeric_table_reader.cpp
   core/test_putter_model.cpp
   core/test_putter_model_json.cpp
