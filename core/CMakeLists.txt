@@ -39,10 +39,14 @@ add_library(puttkin_core STATIC
   model/putter_model.h
   model/putter_model_json.cpp
   model/putter_model_json.h
+  sim/imu_error_model.cpp
+  sim/imu_error_model.h
   sim/quintic.cpp
   sim/quintic.h
   sim/stroke_motion.cpp
   sim/stroke_motion.h
+  sim/stroke_simulator.cpp
+  sim/stroke_simulator.h
 )
 add_library(Puttkin::core ALIAS puttkin_core)
 target_include_directories(puttkin_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -18,6 +18,7 @@ add_executable(puttkin_core_tests
   core/test_putter_model_json.cpp
   core/test_recording_summary.cpp
   core/test_stroke_motion.cpp
+  core/test_stroke_simulator.cpp
   core/test_text.cpp
   core/test_vicon_csv_reader.cpp
   core/test_vicon_csv_writer.cpp

@@ -98,7 +98,9 @@ std::string toJson(const RecordingSummary& summary) {
     json["units"] = summary.units;
   }
   json["warnings"] = summary.warnings;
-  return json.dump(2);
+  // Names and warnings come from the file and may be in any encoding: replace what is not
+  // UTF-8 rather than fail on it.
+  return json.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 std::string toText(const RecordingSummary& summary) {

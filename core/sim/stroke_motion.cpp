@@ -97,7 +97,6 @@ double StrokeMotion::swingAngleAt(double t_s) const {
 }
 
 StrokeSample StrokeMotion::at(double t_s) const {
-  t_s = std::clamp(t_s, 0.0, phases_.end_s);
   StrokeSample sample;
   sample.swing_rad = swingAngleAt(t_s);
   const double squareUp = smoothStep((t_s - phases_.top_s) / (phases_.impact_s - phases_.top_s));

@@ -65,7 +65,8 @@ class StrokeMotion {
   /// Backswing length in pendulum angle (rad, positive).
   double backswingAngle_rad() const { return backswingAngle_rad_; }
 
-  /// The motion at t_s; constant outside [0, end].
+  /// The motion at t_s. Defined for every t: still (with tremor) before 0 and after the end,
+  /// so that interval means and derivatives at the ends need no special case.
   StrokeSample at(double t_s) const;
 
  private:

@@ -67,3 +67,20 @@ TEST(RecordingSummary, MarkerSummaryCountsGaps) {
 
 }  // namespace
 }  // namespace puttkin::io
+
+namespace puttkin::io {
+namespace {
+
+// Found by fuzz_detect_format: a marker name in Latin-1 made the JSON writer throw.
+TEST(RecordingSummary, NamesThatAreNotUtf8StillGiveValidJson) {
+  MarkerRecording markers;
+  markers.names = {"Sujet:\xE9paule", "b\xFE"};
+  markers.rate_hz = 100.0;
+  markers.positions_m = Eigen::MatrixXd::Zero(1, 6);
+  const auto json = nlohmann::json::parse(toJson(summarize(markers)));
+  EXPECT_EQ(json["markers"].size(), 2u);
+  EXPECT_EQ(json["markers"][0], "Sujet:\xEF\xBF\xBDpaule");  // U+FFFD replacement character
+}
+
+}  // namespace
+}  // namespace puttkin::io
