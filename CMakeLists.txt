@@ -43,6 +43,7 @@ find_package(NLopt 2.7 REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(app/cli)
+add_subdirectory(resources)
 
 if(PUTTKIN_BUILD_GUI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Charts PrintSupport Concurrent Svg Test)

@@ -5,6 +5,8 @@ add_library(puttkin_core STATIC
   data/marker_recording.h
   data/provenance.h
   data/recordings.cpp
+  estimation/madgwick.cpp
+  estimation/madgwick.h
   io/atomic_file.cpp
   io/atomic_file.h
   io/c3d_format.h
@@ -26,6 +28,8 @@ add_library(puttkin_core STATIC
   io/recording_summary.cpp
   io/recording_summary.h
   io/read_error.h
+  io/session_file.cpp
+  io/session_file.h
   io/text.cpp
   io/text.h
   io/vicon_csv_reader.cpp
@@ -45,6 +49,8 @@ add_library(puttkin_core STATIC
   sim/quintic.h
   sim/stroke_motion.cpp
   sim/stroke_motion.h
+  sim/session_writer.cpp
+  sim/session_writer.h
   sim/stroke_simulator.cpp
   sim/stroke_simulator.h
 )

@@ -3,8 +3,6 @@ install(FILES puttkin.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications
         COMPONENT application)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/puttkin.svg
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps COMPONENT application)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/samples/
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/puttkin/samples COMPONENT application)
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME puttkin)

@@ -12,7 +12,7 @@ cd "$here"
 packages=(
   cmake ninja-build g++ ccache pkg-config file dpkg-dev
   libeigen3-dev libceres-dev libnlopt-cxx-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libhdf5-dev
   qtbase5-dev libqt5charts5-dev libqt5svg5-dev libqt5opengl5-dev
   libvtk9-dev libvtk9-qt-dev
   xvfb xauth poppler-utils locales
@@ -46,12 +46,14 @@ build() {
 }
 
 run_main_job() {
-  local cli="build/release/app/cli/puttkin-cli"
-  echo "== puttkin-cli inspect on the bundled sample files"
-  for sample in resources/samples/*; do
-    case "$sample" in *.md) continue ;; esac
-    "$cli" inspect "$sample"
+  # Until the workstation exists, the main job shows the bundled sample session as
+  # puttkin-cli sees it: the session, then every file of its first trial.
+  local cli="build/release/app/cli/puttkin-cli" session="build/release/sample-session"
+  echo "== the bundled sample session: $session/session.json"
+  grep -c '"name": "trial_' "$session/session.json" | sed 's/^/trials: /'
+  for file in "$session"/static/static_capture.csv "$session"/trial_01/*.txt "$session"/trial_01/markers.csv; do
     echo
+    "$cli" inspect "$file"
   done
 }
 

@@ -1,4 +1,6 @@
 find_package(GTest 1.12 REQUIRED)
+# BROAD's ground truth comes as HDF5: a test-only dependency, core never reads HDF5.
+find_package(HDF5 REQUIRED COMPONENTS C)
 include(GoogleTest)
 
 # Unit tests of the core (no display needed). Real files from PUTTKIN_EXTERNAL_DATA_DIR are
@@ -12,11 +14,14 @@ add_executable(puttkin_core_tests
   core/test_file_format.cpp
   core/test_imu_timebase.cpp
   core/test_imu_writers.cpp
+  core/test_madgwick.cpp
+  core/test_madgwick_broad.cpp
   core/test_malformed_inputs.cpp
   core/test_numeric_table_reader.cpp
   core/test_putter_model.cpp
   core/test_putter_model_json.cpp
   core/test_recording_summary.cpp
+  core/test_session_file.cpp
   core/test_stroke_motion.cpp
   core/test_stroke_simulator.cpp
   core/test_text.cpp
@@ -30,7 +35,8 @@ target_include_directories(puttkin_core_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(puttkin_core_tests PRIVATE
   PUTTKIN_EXTERNAL_DATA_DIR="${PUTTKIN_EXTERNAL_DATA_DIR}"
   PUTTKIN_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
-target_link_libraries(puttkin_core_tests PRIVATE puttkin_core GTest::gtest GTest::gtest_main)
+target_link_libraries(puttkin_core_tests PRIVATE puttkin_core Ceres::ceres HDF5::HDF5
+                      GTest::gtest GTest::gtest_main)
 gtest_discover_tests(puttkin_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(fuzz)

@@ -10,5 +10,6 @@ namespace puttkin::cli {
 using Arguments = std::vector<std::string>;
 
 int runInspect(const Arguments& arguments);
+int runSimulate(const Arguments& arguments);
 
 }  // namespace puttkin::cli

@@ -17,6 +17,7 @@ struct Command {
 const std::map<std::string, Command>& commands() {
   static const std::map<std::string, Command> table = {
       {"inspect", {puttkin::cli::runInspect, "describe a recording file before importing it"}},
+      {"simulate", {puttkin::cli::runSimulate, "write a simulated session of strokes with truth"}},
   };
   return table;
 }

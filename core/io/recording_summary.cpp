@@ -41,7 +41,7 @@ RecordingSummary summarizeImu(const ImuRecording& imu) {
   };
   note(imu.hasAcc, "accelerometer");
   note(imu.hasGyro, "gyroscope");
-  note(imu.hasOrientation, "orientation");
+  if (imu.hasOrientation) summary.channels.emplace_back("orientation");  // optional: not missing
   if (imu.hasAcc) summary.gapCount += countNanRows(imu.acc_m_s2);
   if (imu.hasGyro) summary.gapCount += countNanRows(imu.gyro_rad_s);
   for (const PacketGap& gap : imu.gaps) summary.droppedPackets += gap.missingCount;

@@ -20,7 +20,7 @@ struct RecordingSummary {
   std::size_t sampleCount = 0;   ///< IMU samples or marker frames
   double duration_s = 0.0;
   std::vector<std::string> channels;  ///< IMU: quantities present; markers: marker names
-  std::vector<std::string> missing;   ///< IMU: quantities the file lacks
+  std::vector<std::string> missing;   ///< IMU: accelerometer or gyroscope if the file lacks it
   std::size_t gapCount = 0;           ///< markers: occluded marker-frames; IMU: NaN samples
   std::size_t droppedPackets = 0;     ///< IMU: packets missing, filled by interpolation
   std::string units;                  ///< markers: the file's length unit

@@ -3,9 +3,9 @@ add_executable(puttkin_cli_tests test_cli_inspect.cpp)
 target_include_directories(puttkin_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(puttkin_cli_tests PRIVATE
   PUTTKIN_CLI_PATH="$<TARGET_FILE:puttkin-cli>"
-  PUTTKIN_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/samples"
+  PUTTKIN_SAMPLE_SESSION_DIR="${PUTTKIN_SAMPLE_SESSION_DIR}"
   PUTTKIN_EXTERNAL_DATA_DIR="${PUTTKIN_EXTERNAL_DATA_DIR}")
 target_link_libraries(puttkin_cli_tests PRIVATE puttkin_core nlohmann_json::nlohmann_json
                       GTest::gtest GTest::gtest_main)
-add_dependencies(puttkin_cli_tests puttkin-cli)
+add_dependencies(puttkin_cli_tests puttkin-cli sample_session)
 gtest_discover_tests(puttkin_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)

@@ -40,11 +40,11 @@ ProcessResult runCli(const std::string& arguments) {
 }
 
 std::string sample(const std::string& name) {
-  return std::string(PUTTKIN_SAMPLES_DIR) + "/" + name;
+  return std::string(PUTTKIN_SAMPLE_SESSION_DIR) + "/" + name;
 }
 
 TEST(CliInspect, DescribesTheBundledImuSampleAsJson) {
-  const ProcessResult result = runCli("inspect --json " + sample("shaft_imu_mtmanager.txt"));
+  const ProcessResult result = runCli("inspect --json " + sample("trial_01/shaft_00B41000.txt"));
   ASSERT_EQ(result.exitCode, 0) << result.err;
   const auto json = nlohmann::json::parse(result.out);
   EXPECT_EQ(json["schema"], "puttkin-inspect/1");
@@ -52,18 +52,18 @@ TEST(CliInspect, DescribesTheBundledImuSampleAsJson) {
   EXPECT_EQ(json["kind"], "imu");
   EXPECT_NEAR(json["rate_hz"].get<double>(), 100.0, 1e-9);
   EXPECT_EQ(json["rate_source"], "SampleTimeFine");
-  EXPECT_EQ(json["samples"], 400);
-  EXPECT_NEAR(json["duration_s"].get<double>(), 3.99, 1e-9);
+  EXPECT_GT(json["samples"].get<int>(), 400);  // address, stroke and finish: over 4 s
+  EXPECT_NEAR(json["duration_s"].get<double>(), (json["samples"].get<int>() - 1) / 100.0, 1e-9);
   EXPECT_EQ(json["dropped_packets"], 0);
   EXPECT_EQ(json["channels"], nlohmann::json({"accelerometer", "gyroscope"}));
 }
 
 TEST(CliInspect, DescribesTheBundledMarkerSampleAsText) {
-  const ProcessResult result = runCli("inspect " + sample("putter_markers_nexus.csv"));
+  const ProcessResult result = runCli("inspect " + sample("trial_01/markers.csv"));
   ASSERT_EQ(result.exitCode, 0) << result.err;
   EXPECT_NE(result.out.find("vicon-nexus-csv"), std::string::npos) << result.out;
-  EXPECT_NE(result.out.find("frames:    400"), std::string::npos) << result.out;
-  EXPECT_NE(result.out.find("putter:plate1"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("Putter:head_plate_1"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("rate:      100 Hz"), std::string::npos) << result.out;
 }
 
 TEST(CliInspect, MissingFileFailsWithTheReasonOnStderr) {
@@ -97,6 +97,19 @@ TEST(CliInspect, FileWithoutClockNeedsTheRateOption) {
   const ProcessResult with = runCli("inspect --json --rate 100 " + file.string());
   ASSERT_EQ(with.exitCode, 0) << with.err;
   EXPECT_EQ(nlohmann::json::parse(with.out)["rate_source"], "user");
+}
+
+TEST(CliSimulate, WritesASessionAndRefusesBadArguments) {
+  const auto folder = std::filesystem::temp_directory_path() / "puttkin_cli_simulate";
+  std::filesystem::remove_all(folder);
+  const ProcessResult result = runCli("simulate --trials 2 --seed 3 --c3d --out " + folder.string());
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_TRUE(std::filesystem::exists(folder / "session.json"));
+  EXPECT_TRUE(std::filesystem::exists(folder / "trial_02" / "markers.c3d"));
+  EXPECT_NE(result.err.find("simulated trial 2/2"), std::string::npos) << result.err;
+  std::filesystem::remove_all(folder);
+  EXPECT_EQ(runCli("simulate --trials 2").exitCode, 2);  // no --out
+  EXPECT_EQ(runCli("simulate --trials 0 --out " + folder.string()).exitCode, 2);
 }
 
 TEST(CliInspect, UsageErrorsExitWithTwo) {

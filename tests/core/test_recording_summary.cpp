@@ -35,7 +35,7 @@ TEST(RecordingSummary, ImuJsonCarriesTheContractKeys) {
   EXPECT_DOUBLE_EQ(json["duration_s"].get<double>(), 0.03);
   EXPECT_EQ(json["rate_source"], "SampleTimeFine");
   EXPECT_EQ(json["channels"], nlohmann::json({"accelerometer"}));
-  EXPECT_EQ(json["missing"], nlohmann::json({"gyroscope", "orientation"}));
+  EXPECT_EQ(json["missing"], nlohmann::json({"gyroscope"}));
   EXPECT_EQ(json["nan_samples"], 1);
   EXPECT_EQ(json["dropped_packets"], 1);
   ASSERT_EQ(json["warnings"].size(), 1u);

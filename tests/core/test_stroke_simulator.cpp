@@ -7,6 +7,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/io/c3d_writer.h"
+#include "core/io/file_format.h"
+#include "core/io/imu_writers.h"
+#include "core/io/marker_writers.h"
 #include "core/model/calibration.h"
 #include "core/model/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
@@ -208,6 +212,34 @@ TEST(StrokeSimulator, TheStaticCaptureCalibratesThePerturbedPutter) {
       EXPECT_LT(std::abs(error), 0.5e-3) << estimate.parameter.name();
     }
   }
+}
+
+// What the simulator writes, the readers read back to the same numbers (to the files'
+// precision: 6 decimals in MT Manager text, float mm in C3D).
+TEST(StrokeSimulator, WrittenFilesReadBackToTheSameNumbers) {
+  const SimulatedTrial trial = simulateTrial(nominalPutter(), TrialSimulationSettings{}, 13);
+  for (const ImuRecording& imu : trial.imus) {
+    const auto read = std::get<ImuRecording>(io::readRecording(io::writeXsensMtManager(imu), "imu.txt"));
+    ASSERT_EQ(read.size(), imu.size());
+    EXPECT_LT((read.acc_m_s2 - imu.acc_m_s2).cwiseAbs().maxCoeff(), 0.51e-6);
+    EXPECT_LT((read.gyro_rad_s - imu.gyro_rad_s).cwiseAbs().maxCoeff(), 0.51e-6);
+    EXPECT_EQ(read.sampleTime_ticks.back() - read.sampleTime_ticks.front(),
+              imu.sampleTime_ticks.back() - imu.sampleTime_ticks.front());
+  }
+  const MarkerRecording& markers = trial.markers;
+  const auto gapMask = [](const MarkerRecording& m) { return m.positions_m.array().isNaN().eval(); };
+  for (const auto& [content, tolerance_m] :
+       {std::pair{io::writeViconCsv(markers), 1e-9}, std::pair{io::writeC3d(markers), 2e-7}}) {
+    const auto read = std::get<MarkerRecording>(io::readRecording(content, "markers"));
+    EXPECT_EQ(read.names, markers.names);
+    EXPECT_DOUBLE_EQ(read.rate_hz, markers.rate_hz);
+    ASSERT_EQ(read.frameCount(), markers.frameCount());
+    EXPECT_TRUE((gapMask(read) == gapMask(markers)).all());
+    const Eigen::ArrayXXd difference =
+        (read.positions_m - markers.positions_m).array().isNaN().select(0.0, (read.positions_m - markers.positions_m).array());
+    EXPECT_LT(difference.abs().maxCoeff(), tolerance_m);
+  }
+  EXPECT_GT(markers.gapCount(), 0u);
 }
 
 }  // namespace

@@ -1,0 +1,114 @@
+#include "core/io/session_file.h"
+
+#include <nlohmann/json.hpp>
+
+#include "core/io/atomic_file.h"
+#include "core/io/read_error.h"
+#include "core/io/text.h"
+
+namespace puttkin::io {
+namespace {
+
+constexpr const char* kFormat = "puttkin-session/1";
+using Json = nlohmann::ordered_json;
+
+std::string requireString(const Json& object, const std::string& key, const std::string& where,
+                          const std::string& file, bool required = true) {
+  const auto it = object.find(key);
+  if (it == object.end()) {
+    if (required) throw ReadError::atLine(file, 0, where + key + ": missing");
+    return {};
+  }
+  if (!it->is_string()) throw ReadError::atLine(file, 0, where + key + ": expected a string");
+  return it->get<std::string>();
+}
+
+std::string relativeTo(const std::filesystem::path& path, const std::filesystem::path& folder) {
+  if (path.empty() || folder.empty() || path.is_relative()) return path.generic_string();
+  const std::filesystem::path relative = path.lexically_relative(folder);
+  if (relative.empty() || *relative.begin() == "..") return path.generic_string();
+  return relative.generic_string();
+}
+
+}  // namespace
+
+std::filesystem::path Session::resolve(const std::filesystem::path& path) const {
+  return path.is_absolute() || path.empty() ? path : folder / path;
+}
+
+Session parseSession(std::string_view text, const std::string& fileName) {
+  Json json;
+  try {
+    json = Json::parse(text);
+  } catch (const Json::parse_error& error) {
+    throw ReadError::atOffset(fileName, error.byte == 0 ? 0 : error.byte - 1,
+                              "not valid JSON: " + std::string(error.what()));
+  }
+  if (!json.is_object()) throw ReadError::atLine(fileName, 0, "expected a JSON object");
+  if (requireString(json, "format", "", fileName) != kFormat) {
+    throw ReadError::atLine(fileName, 0, std::string("format: expected '") + kFormat + "'");
+  }
+  Session session;
+  session.name = requireString(json, "name", "", fileName, false);
+  session.modelFile = requireString(json, "model", "", fileName);
+  session.staticCaptureFile = requireString(json, "static_capture", "", fileName, false);
+  const auto trials = json.find("trials");
+  if (trials == json.end() || !trials->is_array()) {
+    throw ReadError::atLine(fileName, 0, "trials: expected an array");
+  }
+  for (std::size_t i = 0; i < trials->size(); ++i) {
+    const Json& entry = (*trials)[i];
+    const std::string where = "trials[" + std::to_string(i) + "].";
+    if (!entry.is_object()) throw ReadError::atLine(fileName, 0, where + ": expected an object");
+    SessionTrial trial;
+    trial.name = requireString(entry, "name", where, fileName);
+    const auto imu = entry.find("imu");
+    if (imu == entry.end() || !imu->is_object() || imu->empty()) {
+      throw ReadError::atLine(fileName, 0, where + "imu: expected an object of sensor: file");
+    }
+    for (const auto& [sensor, file] : imu->items()) {
+      if (!file.is_string()) {
+        throw ReadError::atLine(fileName, 0, where + "imu." + sensor + ": expected a string");
+      }
+      trial.imuFiles[sensor] = file.get<std::string>();
+    }
+    trial.markerFile = requireString(entry, "markers", where, fileName, false);
+    trial.truthFile = requireString(entry, "truth", where, fileName, false);
+    session.trials.push_back(std::move(trial));
+  }
+  return session;
+}
+
+Session loadSession(const std::filesystem::path& path) {
+  Session session = parseSession(readFileBytes(path.string()), path.string());
+  session.folder = path.parent_path();
+  return session;
+}
+
+std::string formatSession(const Session& session) {
+  Json json;
+  json["format"] = kFormat;
+  json["name"] = session.name;
+  json["model"] = relativeTo(session.modelFile, session.folder);
+  if (!session.staticCaptureFile.empty()) {
+    json["static_capture"] = relativeTo(session.staticCaptureFile, session.folder);
+  }
+  json["trials"] = Json::array();
+  for (const SessionTrial& trial : session.trials) {
+    Json entry;
+    entry["name"] = trial.name;
+    for (const auto& [sensor, file] : trial.imuFiles) {
+      entry["imu"][sensor] = relativeTo(file, session.folder);
+    }
+    if (!trial.markerFile.empty()) entry["markers"] = relativeTo(trial.markerFile, session.folder);
+    if (!trial.truthFile.empty()) entry["truth"] = relativeTo(trial.truthFile, session.folder);
+    json["trials"].push_back(entry);
+  }
+  return json.dump(2) + "\n";
+}
+
+void saveSession(const std::filesystem::path& path, const Session& session) {
+  writeFileAtomically(path, formatSession(session));
+}
+
+}  // namespace puttkin::io

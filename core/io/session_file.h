@@ -1,0 +1,41 @@
+#pragma once
+// The session file, "format": "puttkin-session/1": a list of trials and the files of each,
+// with paths relative to the session file's folder. See docs/SESSION_FORMAT.md.
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace puttkin::io {
+
+struct SessionTrial {
+  std::string name;
+  std::map<std::string, std::filesystem::path> imuFiles;  ///< model sensor name -> file
+  std::filesystem::path markerFile;  ///< empty when the trial has no marker recording
+  std::filesystem::path truthFile;   ///< simulated sessions only (truth.json)
+};
+
+struct Session {
+  std::string name;
+  std::filesystem::path modelFile;          ///< putter-model/1 file
+  std::filesystem::path staticCaptureFile;  ///< marker capture for calibration, may be empty
+  std::vector<SessionTrial> trials;
+  std::filesystem::path folder;  ///< where relative paths start (the session file's folder)
+
+  /// A path of the session made absolute (relative paths start at `folder`).
+  std::filesystem::path resolve(const std::filesystem::path& path) const;
+};
+
+/// Parses a session file's text; relative paths are kept relative. Throws ReadError naming
+/// the key ("trials[2].imu.head: expected a string").
+Session parseSession(std::string_view text, const std::string& fileName);
+Session loadSession(const std::filesystem::path& path);
+
+/// The session as JSON text; paths written relative to `session.folder` when they lie in it.
+std::string formatSession(const Session& session);
+/// Writes atomically (a crash never leaves half a file). Throws WriteError.
+void saveSession(const std::filesystem::path& path, const Session& session);
+
+}  // namespace puttkin::io

@@ -1,0 +1,110 @@
+// The session file, and a simulated session written to disk and read back through the
+// readers users' files go through.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+#include "core/io/file_format.h"
+#include "core/io/read_error.h"
+#include "core/io/session_file.h"
+#include "core/io/text.h"
+#include "core/model/putter_model_json.h"
+#include "core/sim/session_writer.h"
+
+namespace puttkin {
+namespace {
+
+TEST(SessionFile, RoundTripKeepsRelativePaths) {
+  io::Session session;
+  session.name = "lab day";
+  session.folder = "/data/lab";
+  session.modelFile = "/data/lab/model.json";
+  session.staticCaptureFile = "static/capture.c3d";
+  session.trials.push_back({"t1", {{"shaft", "/data/lab/t1/s.txt"}, {"head", "t1/h.txt"}},
+                            "/elsewhere/m.csv", ""});
+  const io::Session read = io::parseSession(io::formatSession(session), "s.json");
+  EXPECT_EQ(read.name, "lab day");
+  EXPECT_EQ(read.modelFile, "model.json");
+  EXPECT_EQ(read.trials.at(0).imuFiles.at("shaft"), "t1/s.txt");
+  EXPECT_EQ(read.trials.at(0).markerFile, "/elsewhere/m.csv");  // outside the folder: absolute
+  EXPECT_TRUE(read.trials.at(0).truthFile.empty());
+}
+
+TEST(SessionFile, BadFilesNameTheKey) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"[]", "expected a JSON object"},
+      {R"({"format": "x"})", "format: expected 'puttkin-session/1'"},
+      {R"({"format": "puttkin-session/1", "trials": []})", "model: missing"},
+      {R"({"format": "puttkin-session/1", "model": "m.json"})", "trials: expected an array"},
+      {R"({"format": "puttkin-session/1", "model": "m", "trials": [{"name": "a", "imu": {"head": 3}}]})",
+       "trials[0].imu.head: expected a string"},
+      {R"({"format": "puttkin-session/1", "model": "m", "trials": [{"imu": {}}]})",
+       "trials[0].name: missing"},
+      {"{\"format\": ", "not valid JSON"},
+  };
+  for (const auto& [text, reason] : cases) {
+    try {
+      io::parseSession(text, "bad.json");
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const io::ReadError& error) {
+      EXPECT_NE(error.reason().find(reason), std::string::npos) << error.what();
+    }
+  }
+}
+
+TEST(SimulatedSession, EveryWrittenFileReadsBackThroughTheReaders) {
+  const auto folder = std::filesystem::temp_directory_path() / "puttkin_session_test";
+  std::filesystem::remove_all(folder);
+  const auto nominal =
+      model::loadPutterModel(std::string(PUTTKIN_RESOURCES_DIR) + "/models/blade_putter.json");
+  sim::SessionSimulationSettings settings;
+  settings.trials = 2;
+  settings.seed = 9;
+  settings.droppedPacketsPerTrial = 2;
+  int progressCalls = 0;
+  const auto result = sim::writeSimulatedSession(nominal, settings, folder, [&](int, int) {
+    ++progressCalls;
+    return true;
+  });
+  EXPECT_EQ(progressCalls, 2);
+  const io::Session session = io::loadSession(result.sessionFile);
+  ASSERT_EQ(session.trials.size(), 2u);
+  EXPECT_NO_THROW(model::loadPutterModel(session.resolve(session.modelFile)));
+  const MarkerRecording staticCapture =
+      io::readMarkerFile(session.resolve(session.staticCaptureFile).string());
+  EXPECT_EQ(staticCapture.markerCount(), 16u);
+  for (const io::SessionTrial& trial : session.trials) {
+    SCOPED_TRACE(trial.name);
+    const auto truth = nlohmann::json::parse(io::readFileBytes(session.resolve(trial.truthFile).string()));
+    std::vector<std::size_t> sizes;
+    for (const auto& [sensor, file] : trial.imuFiles) {
+      const ImuRecording imu = io::readImuFile(session.resolve(file).string());
+      EXPECT_EQ(imu.provenance.format, "xsens-mt-manager");
+      EXPECT_NEAR(imu.rate_hz, 100.0, 1e-6);
+      sizes.push_back(imu.size());
+      // The truth trajectory has one row per IMU sample.
+      const auto csv = io::readFileBytes((session.resolve(trial.truthFile).parent_path() /
+                                          truth["sensors"][sensor]["trajectory"].get<std::string>())
+                                             .string());
+      EXPECT_EQ(io::splitLines(csv).size(), imu.size() + 1);
+      EXPECT_EQ(io::splitLines(csv).front().text,
+                "time_s,qw,qx,qy,qz,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s");
+      if (sensor == "head") {
+        std::size_t dropped = 0;
+        for (const PacketGap& gap : imu.gaps) dropped += gap.missingCount;
+        EXPECT_GE(dropped, 1u);  // two drops may fall on one row
+        EXPECT_LE(dropped, 2u);
+      }
+    }
+    EXPECT_EQ(sizes.front(), sizes.back());  // dropped packets were filled on the same clock
+    const MarkerRecording markers = io::readMarkerFile(session.resolve(trial.markerFile).string());
+    EXPECT_EQ(markers.markerCount(), 16u);
+    EXPECT_GT(truth["sync"]["offset_s"].get<double>(), 0.0);
+  }
+  std::filesystem::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace puttkin
