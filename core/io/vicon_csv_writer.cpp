@@ -9,9 +9,6 @@
 namespace puttkin::io {
 namespace {
 
-// 15 significant digits of a coordinate in mm: below 1e-6 mm for anything under 1e8 mm,
-// and short output ("44.1628") for values that came from a 6-digit file.
-constexpr int kCoordinateDigits = 15;
 constexpr double kMillimetresPerMetre = 1000.0;
 // The rate is written exactly (17 digits always round-trip; 100 is still "100").
 constexpr int kExactDigits = 17;
@@ -48,7 +45,10 @@ void appendPerMarker(std::string& out, const char* prefix, const char* suffix,
 
 }  // namespace
 
-std::string writeViconCsv(const MarkerRecording& markers) {
+std::string writeViconCsv(const MarkerRecording& markers, int significantDigits) {
+  if (significantDigits < 1 || significantDigits > 17) {
+    throw WriteError("", "significant digits must be 1 to 17");
+  }
   checkWritable(markers);
   const std::size_t markerCount = markers.markerCount();
   std::string out;
@@ -71,7 +71,7 @@ std::string writeViconCsv(const MarkerRecording& markers) {
       const bool gap = position.array().isNaN().any();
       for (int axis = 0; axis < 3; ++axis) {
         out += ',';
-        if (!gap) out += formatNumber(position[axis] * kMillimetresPerMetre, kCoordinateDigits);
+        if (!gap) out += formatNumber(position[axis] * kMillimetresPerMetre, significantDigits);
       }
     }
     out += '\n';

@@ -19,6 +19,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+constexpr int kNexusDigits = 6;  // Nexus exports 6 significant digits (0.01 mm at 1 m)
 
 Json vectorJson(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
@@ -113,7 +114,8 @@ SessionWriteResult writeSimulatedSession(const model::PutterModelDocument& nomin
   session.staticCaptureFile = folder / "static" / "static_capture.csv";
   io::writeFileAtomically(session.staticCaptureFile,
                           io::writeViconCsv(simulateStaticCapture(
-                              truePutter.model, settings.trial, settings.staticCapture_s, random())));
+                              truePutter.model, settings.trial, settings.staticCapture_s, random()),
+                          kNexusDigits));
 
   SessionWriteResult result;
   for (int t = 0; t < settings.trials; ++t) {
@@ -139,7 +141,7 @@ SessionWriteResult writeSimulatedSession(const model::PutterModelDocument& nomin
     entry.markerFile = trialFolder / (settings.markersAsC3d ? "markers.c3d" : "markers.csv");
     io::writeFileAtomically(entry.markerFile, settings.markersAsC3d
                                                   ? io::writeC3d(trial.markers)
-                                                  : io::writeViconCsv(trial.markers));
+                                                  : io::writeViconCsv(trial.markers, kNexusDigits));
     entry.truthFile = trialFolder / "truth.json";
     io::writeFileAtomically(entry.truthFile, truthJson(trial, trialSeed).dump(2) + "\n");
     session.trials.push_back(entry);
