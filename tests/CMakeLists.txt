@@ -20,6 +20,7 @@ add_executable(puttkin_core_tests
   core/test_numeric_table_reader.cpp
   core/test_putter_model.cpp
   core/test_putter_model_json.cpp
+  core/test_real_marker_files.cpp
   core/test_recording_summary.cpp
   core/test_session_file.cpp
   core/test_stroke_motion.cpp
