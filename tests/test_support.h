@@ -16,9 +16,9 @@ inline std::filesystem::path externalData(const std::string& relative) {
 }  // namespace puttkin::test
 
 /// Skips the current test (with the reason printed) when an external file is absent.
-#define PUTTKIN_REQUIRE_EXTERNAL(path)                                              \
-  do {                                                                              \
-    if (!std::filesystem::exists(path)) {                                           \
-      GTEST_SKIP() << "external test data absent: " << (path).string();            \
-    }                                                                               \
+#define PUTTKIN_REQUIRE_EXTERNAL(path)                                  \
+  do {                                                                  \
+    if (!std::filesystem::exists(path)) {                               \
+      GTEST_SKIP() << "external test data absent: " << (path).string(); \
+    }                                                                   \
   } while (false)

@@ -104,8 +104,7 @@ std::optional<int> OptionParser::parse(const std::vector<std::string>& arguments
         double number = 0.0;
         const auto [end, error] =
             std::from_chars(value.data(), value.data() + value.size(), number);
-        if (error != std::errc() || end != value.data() + value.size() ||
-            !std::isfinite(number)) {
+        if (error != std::errc() || end != value.data() + value.size() || !std::isfinite(number)) {
           return usageError(argument + ": '" + value + "' is not a number");
         }
         *option->numberValue = number;

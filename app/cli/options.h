@@ -19,11 +19,10 @@ class OptionParser {
   const std::optional<std::string>* text(const std::string& name, const std::string& metavar,
                                          const std::string& help);
   /// An option that may be given several times ("--imu shaft=a.txt --imu head=b.txt").
-  const std::vector<std::string>* repeated(const std::string& name,
-                                           const std::string& metavar,
+  const std::vector<std::string>* repeated(const std::string& name, const std::string& metavar,
                                            const std::string& help);
-  const std::vector<std::string>* positionals(const std::string& metavar,
-                                              std::size_t minCount, std::size_t maxCount);
+  const std::vector<std::string>* positionals(const std::string& metavar, std::size_t minCount,
+                                              std::size_t maxCount);
 
   /// Parses the arguments. Returns nothing when the command should go on, otherwise the
   /// exit code to return: 0 after --help, 2 after a usage error (printed to stderr).

@@ -9,7 +9,8 @@ namespace puttkin::cli {
 
 std::filesystem::path findResource(const std::string& relative) {
   std::vector<std::filesystem::path> roots;
-  if (const char* fromEnvironment = std::getenv("PUTTKIN_RESOURCES")) roots.emplace_back(fromEnvironment);
+  if (const char* fromEnvironment = std::getenv("PUTTKIN_RESOURCES"))
+    roots.emplace_back(fromEnvironment);
   std::error_code error;
   const auto program = std::filesystem::read_symlink("/proc/self/exe", error);
   if (!error) roots.push_back(program.parent_path().parent_path() / "share" / "puttkin");

@@ -15,13 +15,16 @@ int runSimulate(const Arguments& arguments) {
   const auto* out = parser.text("--out", "DIR", "folder to write the session into (required)");
   const auto* trials = parser.number("--trials", "N", "number of strokes (default 22)");
   const auto* seed = parser.number("--seed", "S", "random seed (default 1)");
-  const auto* modelFile = parser.text("--model", "FILE", "nominal putter model (default: bundled blade putter)");
+  const auto* modelFile =
+      parser.text("--model", "FILE", "nominal putter model (default: bundled blade putter)");
   const auto* imuRate = parser.number("--imu-rate", "HZ", "IMU output rate (default 100)");
   const auto* markerRate = parser.number("--marker-rate", "HZ", "marker system rate (default 100)");
-  const auto* errorScale = parser.number("--error-scale", "K", "IMU errors and marker noise times K (default 1)");
+  const auto* errorScale =
+      parser.number("--error-scale", "K", "IMU errors and marker noise times K (default 1)");
   const bool* perfect = parser.flag("--perfect", "perfect IMUs: no noise, bias or axis errors");
   const bool* c3d = parser.flag("--c3d", "write the trials' markers as C3D instead of Vicon CSV");
-  const auto* dropped = parser.number("--dropped-packets", "N", "packets lost from each head IMU file (default 0)");
+  const auto* dropped =
+      parser.number("--dropped-packets", "N", "packets lost from each head IMU file (default 0)");
   const auto* name = parser.text("--name", "TEXT", "session name");
   if (const auto exitCode = parser.parse(arguments)) return *exitCode;
   if (!*out) {

@@ -1,8 +1,8 @@
 // puttkin: the desktop workstation.
 
+#include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
 #include <QSurfaceFormat>
-#include <QVTKOpenGLNativeWidget.h>
 
 #include <exception>
 #include <iostream>

@@ -53,8 +53,8 @@ struct ImuRecording {
   std::vector<std::int64_t> sampleTime_ticks;
   double sampleTimeTickRate_hz = 0.0;
 
-  std::vector<PacketGap> gaps;        ///< dropped packets, filled by interpolation
-  std::vector<bool> interpolated;     ///< true for rows made up to fill a gap
+  std::vector<PacketGap> gaps;                  ///< dropped packets, filled by interpolation
+  std::vector<bool> interpolated;               ///< true for rows made up to fill a gap
   std::map<std::string, std::string> metadata;  ///< device id, firmware, header lines...
   Provenance provenance;
 

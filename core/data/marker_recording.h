@@ -17,9 +17,9 @@ namespace puttkin {
 struct MarkerRecording {
   std::vector<std::string> names;  ///< as in the file, e.g. "boite:gauche_ext"
   double rate_hz = 0.0;
-  int firstFrame = 1;              ///< frame number of row 0 in the file's numbering
-  Eigen::MatrixXd positions_m;     ///< frames x (3 * markers)
-  std::string sourceUnits = "m";   ///< units the file stated ("mm", "m", ...)
+  int firstFrame = 1;             ///< frame number of row 0 in the file's numbering
+  Eigen::MatrixXd positions_m;    ///< frames x (3 * markers)
+  std::string sourceUnits = "m";  ///< units the file stated ("mm", "m", ...)
   Provenance provenance;
 
   std::size_t frameCount() const { return static_cast<std::size_t>(positions_m.rows()); }
@@ -31,8 +31,8 @@ struct MarkerRecording {
 
   /// Position of marker `marker` at `frame` (NaN when occluded).
   Eigen::Vector3d position(std::size_t frame, std::size_t marker) const {
-    return positions_m.block<1, 3>(static_cast<Eigen::Index>(frame),
-                                   static_cast<Eigen::Index>(3 * marker))
+    return positions_m
+        .block<1, 3>(static_cast<Eigen::Index>(frame), static_cast<Eigen::Index>(3 * marker))
         .transpose();
   }
   bool isGap(std::size_t frame, std::size_t marker) const;

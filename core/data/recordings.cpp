@@ -21,8 +21,8 @@ std::size_t ImuRecording::interpolatedCount() const {
 }
 
 bool MarkerRecording::isGap(std::size_t frame, std::size_t marker) const {
-  return std::isnan(positions_m(static_cast<Eigen::Index>(frame),
-                                static_cast<Eigen::Index>(3 * marker)));
+  return std::isnan(
+      positions_m(static_cast<Eigen::Index>(frame), static_cast<Eigen::Index>(3 * marker)));
 }
 
 std::size_t MarkerRecording::gapCount() const {

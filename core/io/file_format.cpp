@@ -35,16 +35,15 @@ bool isNexusSectionTitle(std::string_view line) {
 // "DOT identifier:,D4:22:CD:00:03:20": a DOT metadata line.
 bool isKeyValueLine(std::string_view line) {
   const std::size_t colonComma = line.find(":,");
-  return colonComma != std::string_view::npos && colonComma > 0 &&
-         line.find(',') == colonComma + 1;
+  return colonComma != std::string_view::npos && colonComma > 0 && line.find(',') == colonComma + 1;
 }
 
 bool isNumericRow(std::string_view line) {
   const auto fields = splitWhitespace(line);
   const std::string_view firstField =
       fields.empty() ? std::string_view() : splitFields(fields.front(), ',').front();
-  return !fields.empty() && parseCell(splitFields(firstField, ';').front()).kind ==
-                                CellKind::Number;
+  return !fields.empty() &&
+         parseCell(splitFields(firstField, ';').front()).kind == CellKind::Number;
 }
 
 bool looksLikeC3d(std::string_view content) {

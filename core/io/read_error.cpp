@@ -13,8 +13,7 @@ std::string describe(const std::string& file, std::size_t line, std::size_t byte
 
 }  // namespace
 
-ReadError::ReadError(std::string file, std::size_t line, std::size_t byteOffset,
-                     std::string reason)
+ReadError::ReadError(std::string file, std::size_t line, std::size_t byteOffset, std::string reason)
     : std::runtime_error(describe(file, line, byteOffset, reason)),
       file_(std::move(file)),
       line_(line),

@@ -13,11 +13,11 @@ namespace puttkin::io {
 
 struct RecordingSummary {
   std::string file;
-  std::string format;            ///< formatId() of the detected format
-  std::string kind;              ///< "imu" or "markers"
+  std::string format;  ///< formatId() of the detected format
+  std::string kind;    ///< "imu" or "markers"
   double rate_hz = 0.0;
-  std::string rateSource;        ///< IMU only: where the rate came from
-  std::size_t sampleCount = 0;   ///< IMU samples or marker frames
+  std::string rateSource;       ///< IMU only: where the rate came from
+  std::size_t sampleCount = 0;  ///< IMU samples or marker frames
   double duration_s = 0.0;
   std::vector<std::string> channels;  ///< IMU: quantities present; markers: marker names
   std::vector<std::string> missing;   ///< IMU: accelerometer or gyroscope if the file lacks it

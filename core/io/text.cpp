@@ -122,8 +122,7 @@ std::string readFileBytes(const std::string& path, std::size_t maxBytes) {
   std::string bytes(static_cast<std::size_t>(size), '\0');
   in.seekg(0, std::ios::beg);
   if (size > 0 && !in.read(bytes.data(), size)) {
-    throw ReadError::atLine(path, 0, "read failed after " + std::to_string(in.gcount()) +
-                                         " bytes");
+    throw ReadError::atLine(path, 0, "read failed after " + std::to_string(in.gcount()) + " bytes");
   }
   return bytes;
 }

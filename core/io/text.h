@@ -52,7 +52,6 @@ std::string quoteCell(std::string_view cell);
 
 /// Whole file as bytes. Throws ReadError when it cannot be opened or read, or when it is
 /// larger than `maxBytes` (a guard against reading a device or a multi-GB file by mistake).
-std::string readFileBytes(const std::string& path,
-                          std::size_t maxBytes = std::size_t{2} << 30);
+std::string readFileBytes(const std::string& path, std::size_t maxBytes = std::size_t{2} << 30);
 
 }  // namespace puttkin::io

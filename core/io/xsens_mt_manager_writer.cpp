@@ -40,8 +40,12 @@ std::string writeXsensMtManager(const ImuRecording& imu, const XsensExportSettin
       "//  MT Manager version: 2019.2.0\n"
       "//  XDA version: 2019.2.0 build 3853 rev 94535 built on 2019-09-09\n"
       "// Device information:\n"
-      "//  DeviceId: " + settings.deviceId + "\n"
-      "//  ProductCode: " + settings.productCode + "\n"
+      "//  DeviceId: " +
+      settings.deviceId +
+      "\n"
+      "//  ProductCode: " +
+      settings.productCode +
+      "\n"
       "//  Firmware Version: 4.3.5\n"
       "//  Hardware Version: 1.1.0\n"
       "// Device settings:\n"

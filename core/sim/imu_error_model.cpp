@@ -70,13 +70,12 @@ void applyImuErrors(const ImuErrorModel& model, const ImuErrorDraw& draw, double
     }
     gyroBias_rad_s.row(k) = gyroBias.transpose();
     accBias_m_s2.row(k) = accBias.transpose();
-    const Eigen::Vector3d gyro = draw.gyroMisalignment * gyro_rad_s.row(k).transpose() +
-                                 gyroBias + gaussianVector(random, gyroNoise);
+    const Eigen::Vector3d gyro = draw.gyroMisalignment * gyro_rad_s.row(k).transpose() + gyroBias +
+                                 gaussianVector(random, gyroNoise);
     const Eigen::Vector3d acc = draw.accMisalignment * acc_m_s2.row(k).transpose() + accBias +
                                 gaussianVector(random, accNoise);
-    gyro_rad_s.row(k) = gyro.cwiseMax(-model.gyroFullScale_rad_s)
-                            .cwiseMin(model.gyroFullScale_rad_s)
-                            .transpose();
+    gyro_rad_s.row(k) =
+        gyro.cwiseMax(-model.gyroFullScale_rad_s).cwiseMin(model.gyroFullScale_rad_s).transpose();
     acc_m_s2.row(k) =
         acc.cwiseMax(-model.accFullScale_m_s2).cwiseMin(model.accFullScale_m_s2).transpose();
   }

@@ -21,7 +21,9 @@ using Json = nlohmann::ordered_json;
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 constexpr int kNexusDigits = 6;  // Nexus exports 6 significant digits (0.01 mm at 1 m)
 
-Json vectorJson(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+Json vectorJson(const Eigen::Vector3d& v) {
+  return Json::array({v.x(), v.y(), v.z()});
+}
 
 Json matrixJson(const Eigen::Matrix3d& m) {
   Json rows = Json::array();
@@ -37,9 +39,9 @@ std::string trajectoryCsv(const std::vector<double>& time_s, const SensorTruth& 
     rows.row(k) << time_s[static_cast<std::size_t>(k)], q.w(), q.x(), q.y(), q.z(),
         truth.position_m.row(k), truth.velocity_m_s.row(k);
   }
-  return io::formatCsvTable({"time_s", "qw", "qx", "qy", "qz", "x_m", "y_m", "z_m", "vx_m_s",
-                             "vy_m_s", "vz_m_s"},
-                            rows, 12);
+  return io::formatCsvTable(
+      {"time_s", "qw", "qx", "qy", "qz", "x_m", "y_m", "z_m", "vx_m_s", "vy_m_s", "vz_m_s"}, rows,
+      12);
 }
 
 Json truthJson(const SimulatedTrial& trial, std::uint64_t seed) {
@@ -49,8 +51,10 @@ Json truthJson(const SimulatedTrial& trial, std::uint64_t seed) {
   json["seed"] = seed;
   json["imu_clock"] = "s from the first IMU sample";
   json["sync"]["offset_s"] = truth.markerOffset_s;
-  json["phases"] = {{"takeaway_s", truth.phases.takeaway_s}, {"top_s", truth.phases.top_s},
-                    {"impact_s", truth.phases.impact_s}, {"finish_s", truth.phases.finish_s},
+  json["phases"] = {{"takeaway_s", truth.phases.takeaway_s},
+                    {"top_s", truth.phases.top_s},
+                    {"impact_s", truth.phases.impact_s},
+                    {"finish_s", truth.phases.finish_s},
                     {"end_s", truth.phases.end_s}};
   const Eigen::Matrix3d& lab = truth.labFromMat.linear();
   json["lab_from_mat"] = {{"heading_deg", std::atan2(lab(1, 0), lab(0, 0)) * kRadToDeg},
@@ -112,10 +116,11 @@ SessionWriteResult writeSimulatedSession(const model::PutterModelDocument& nomin
   session.folder = folder;
   session.modelFile = folder / "model.json";
   session.staticCaptureFile = folder / "static" / "static_capture.csv";
-  io::writeFileAtomically(session.staticCaptureFile,
-                          io::writeViconCsv(simulateStaticCapture(
-                              truePutter.model, settings.trial, settings.staticCapture_s, random()),
-                          kNexusDigits));
+  io::writeFileAtomically(
+      session.staticCaptureFile,
+      io::writeViconCsv(simulateStaticCapture(truePutter.model, settings.trial,
+                                              settings.staticCapture_s, random()),
+                        kNexusDigits));
 
   SessionWriteResult result;
   for (int t = 0; t < settings.trials; ++t) {

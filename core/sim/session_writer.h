@@ -15,7 +15,7 @@ namespace puttkin::sim {
 
 struct SessionSimulationSettings {
   std::string name = "simulated session";
-  int trials = 22;                 ///< the thesis' protocol
+  int trials = 22;  ///< the thesis' protocol
   std::uint64_t seed = 1;
   TrialSimulationSettings trial;   ///< rates, IMU errors, markers, ring
   ModelPerturbation putter;        ///< the real putter vs its hand-measured model

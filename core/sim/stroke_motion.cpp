@@ -43,13 +43,12 @@ StrokeProfile randomStrokeProfile(std::uint64_t seed) {
   const double impactRate = profile.impactHeadSpeed_m_s / profile.pivotToHead_m;
   const double downswing_s = profile.backswing_s / profile.tempoRatio;
   const double backswingAngle = impactRate * downswing_s / profile.impactToMeanSpeed;
-  profile.followThrough_s = profile.followThroughRatio * backswingAngle /
-                            (impactRate * uniform(random, 0.4, 0.5));
+  profile.followThrough_s =
+      profile.followThroughRatio * backswingAngle / (impactRate * uniform(random, 0.4, 0.5));
   return profile;
 }
 
-StrokeMotion::StrokeMotion(const StrokeProfile& profile, std::uint64_t seed)
-    : profile_(profile) {
+StrokeMotion::StrokeMotion(const StrokeProfile& profile, std::uint64_t seed) : profile_(profile) {
   const double impactRate = profile.impactHeadSpeed_m_s / profile.pivotToHead_m;
   const double downswing_s = profile.backswing_s / profile.tempoRatio;
   backswingAngle_rad_ = impactRate * downswing_s / profile.impactToMeanSpeed;
@@ -62,8 +61,8 @@ StrokeMotion::StrokeMotion(const StrokeProfile& profile, std::uint64_t seed)
   phases_.end_s = phases_.finish_s + profile.finish_s;
 
   // The reversal at the top already accelerates towards the ball.
-  const MotionState top{-backswingAngle_rad_, 0.0, 3.0 * backswingAngle_rad_ /
-                                                     (downswing_s * downswing_s)};
+  const MotionState top{-backswingAngle_rad_, 0.0,
+                        3.0 * backswingAngle_rad_ / (downswing_s * downswing_s)};
   const MotionState impact{0.0, impactRate, 0.0};
   const double rateAfter = impactRate * (1.0 - profile.impactSpeedLoss);
   const MotionState afterContact{0.5 * (impactRate + rateAfter) * profile.impactDuration_s,
@@ -102,8 +101,8 @@ StrokeSample StrokeMotion::at(double t_s) const {
   const double squareUp = smoothStep((t_s - phases_.top_s) / (phases_.impact_s - phases_.top_s));
   sample.face_rad =
       -profile_.faceRotationPerRad * sample.swing_rad + profile_.faceAtImpact_rad * squareUp;
-  sample.sway_m = profile_.sway_m * smoothStep((t_s - phases_.takeaway_s) /
-                                               (phases_.finish_s - phases_.takeaway_s));
+  sample.sway_m = profile_.sway_m *
+                  smoothStep((t_s - phases_.takeaway_s) / (phases_.finish_s - phases_.takeaway_s));
   for (int axis = 0; axis < 6; ++axis) {
     double value = 0.0;
     for (const Tremor& wave : tremor_[axis]) {

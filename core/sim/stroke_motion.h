@@ -21,17 +21,17 @@ struct StrokeProfile {
   /// Impact angular speed over the mean downswing angular speed: sets the backswing length
   /// for a given speed and tempo (a quintic from rest reaches 1.875 at most).
   double impactToMeanSpeed = 1.7;
-  double followThroughRatio = 1.15;  ///< follow-through angle / backswing angle
-  double followThrough_s = 0.55;     ///< impact to the finish position
-  double finish_s = 2.0;             ///< still at the finish (>= 1.5)
-  double impactSpeedLoss = 0.04;     ///< fraction of head speed lost at impact
-  double impactDuration_s = 0.003;   ///< ball contact time over which the speed drops
-  double faceRotationPerRad = 0.12;  ///< face opening about the shaft per rad of swing back
-  double faceAtImpact_rad = 0.0;     ///< face angle change at impact from address (+ open)
-  double pathAngle_rad = 0.0;        ///< yaw of the swing plane from the target line
-  double sway_m = 0.004;             ///< pivot shift towards the target over the swing
+  double followThroughRatio = 1.15;    ///< follow-through angle / backswing angle
+  double followThrough_s = 0.55;       ///< impact to the finish position
+  double finish_s = 2.0;               ///< still at the finish (>= 1.5)
+  double impactSpeedLoss = 0.04;       ///< fraction of head speed lost at impact
+  double impactDuration_s = 0.003;     ///< ball contact time over which the speed drops
+  double faceRotationPerRad = 0.12;    ///< face opening about the shaft per rad of swing back
+  double faceAtImpact_rad = 0.0;       ///< face angle change at impact from address (+ open)
+  double pathAngle_rad = 0.0;          ///< yaw of the swing plane from the target line
+  double sway_m = 0.004;               ///< pivot shift towards the target over the swing
   double tremorHeadSpeed_m_s = 0.002;  ///< typical head speed of the hand tremor
-  double pivotToHead_m = 1.25;       ///< pendulum radius from the pivot to the head
+  double pivotToHead_m = 1.25;         ///< pendulum radius from the pivot to the head
 };
 
 /// Draws a realistic random profile (uniform in the ranges documented on the fields).
@@ -48,9 +48,9 @@ struct StrokePhases {
 
 /// Everything the pose builder needs at one instant.
 struct StrokeSample {
-  double swing_rad = 0.0;      ///< pendulum angle, negative going back
-  double face_rad = 0.0;       ///< face rotation about the shaft from address (+ open)
-  double sway_m = 0.0;         ///< pivot shift along the target line
+  double swing_rad = 0.0;  ///< pendulum angle, negative going back
+  double face_rad = 0.0;   ///< face rotation about the shaft from address (+ open)
+  double sway_m = 0.0;     ///< pivot shift along the target line
   Eigen::Vector3d tremorRotation_rad = Eigen::Vector3d::Zero();  ///< small rotation vector
   Eigen::Vector3d tremorShift_m = Eigen::Vector3d::Zero();
 };

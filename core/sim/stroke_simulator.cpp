@@ -9,9 +9,9 @@ namespace puttkin::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kGravity_m_s2 = 9.81;       // METHOD.md: g = (0, 0, -9.81) in the world
-constexpr double kDerivativeStep_s = 2e-5;   // central differences of the analytic motion
-constexpr double kTickRate_hz = 1e4;         // MT Manager SampleTimeFine
+constexpr double kGravity_m_s2 = 9.81;      // METHOD.md: g = (0, 0, -9.81) in the world
+constexpr double kDerivativeStep_s = 2e-5;  // central differences of the analytic motion
+constexpr double kTickRate_hz = 1e4;        // MT Manager SampleTimeFine
 
 double uniform(std::mt19937_64& random, double low, double high) {
   return std::uniform_real_distribution<double>(low, high)(random);
@@ -61,7 +61,8 @@ Placement placeAtAddress(const model::PutterModel& putter, const StrokeProfile& 
     lowest_m = std::min(lowest_m, (rotation * frames.links[link].translation()).z());
   }
   const Eigen::Vector3d headCentre = rotation * head.translation();
-  placement.matFromBase.translation() = Eigen::Vector3d(-headCentre.x(), -headCentre.y(), -lowest_m);
+  placement.matFromBase.translation() =
+      Eigen::Vector3d(-headCentre.x(), -headCentre.y(), -lowest_m);
 
   placement.gripTop_m = placement.matFromBase.translation();
   const Eigen::Vector3d headCentre_m = placement.matFromBase * head.translation();
@@ -76,13 +77,13 @@ Placement placeAtAddress(const model::PutterModel& putter, const StrokeProfile& 
 
 // Frame 0 of the putter in the mat frame at one instant of the stroke.
 Eigen::Isometry3d bodyPose(const Placement& placement, const StrokeSample& sample) {
-  const Eigen::Isometry3d face = rotateAbout(
-      placement.gripTop_m,
-      Eigen::AngleAxisd(sample.face_rad, placement.shaftAxis).toRotationMatrix());
-  Eigen::Isometry3d swing = rotateAbout(
-      placement.pivot_m,
-      Eigen::AngleAxisd(sample.swing_rad, placement.swingAxis).toRotationMatrix() *
-          rotationVector(sample.tremorRotation_rad));
+  const Eigen::Isometry3d face =
+      rotateAbout(placement.gripTop_m,
+                  Eigen::AngleAxisd(sample.face_rad, placement.shaftAxis).toRotationMatrix());
+  Eigen::Isometry3d swing =
+      rotateAbout(placement.pivot_m,
+                  Eigen::AngleAxisd(sample.swing_rad, placement.swingAxis).toRotationMatrix() *
+                      rotationVector(sample.tremorRotation_rad));
   swing.pretranslate(sample.sway_m * placement.target + sample.tremorShift_m);
   return swing * face * placement.matFromBase;
 }
@@ -132,14 +133,15 @@ Eigen::Isometry3d randomLabFromMat(std::mt19937_64& random) {
 // occlusions.
 MarkerRecording captureMarkers(const model::PutterModel& putter, const StrokeMotion& motion,
                                const Placement& placement, const Eigen::Isometry3d& labFromMat,
-                               const MarkerCaptureSettings& settings, double first_s,
-                               double last_s, std::mt19937_64& random) {
+                               const MarkerCaptureSettings& settings, double first_s, double last_s,
+                               std::mt19937_64& random) {
   const model::PutterFrames frames = model::forwardKinematics(putter, model::zeroPose(putter));
   MarkerRecording markers;
   markers.rate_hz = settings.rate_hz;
   markers.sourceUnits = "mm";
   markers.provenance.format = "simulated";
-  for (const model::Marker& marker : putter.markers) markers.names.push_back("Putter:" + marker.name);
+  for (const model::Marker& marker : putter.markers)
+    markers.names.push_back("Putter:" + marker.name);
   const auto frameCount =
       static_cast<Eigen::Index>(std::floor((last_s - first_s) * settings.rate_hz)) + 1;
   const auto markerCount = static_cast<Eigen::Index>(putter.markers.size());
@@ -149,9 +151,8 @@ MarkerRecording captureMarkers(const model::PutterModel& putter, const StrokeMot
     const double t_s = first_s + static_cast<double>(frame) / settings.rate_hz;
     const Eigen::Isometry3d labFromBase = labFromMat * bodyPose(placement, motion.at(t_s));
     for (Eigen::Index m = 0; m < markerCount; ++m) {
-      const Eigen::Vector3d position =
-          labFromBase * frames.markers_m[static_cast<std::size_t>(m)] +
-          Eigen::Vector3d(noise(random), noise(random), noise(random));
+      const Eigen::Vector3d position = labFromBase * frames.markers_m[static_cast<std::size_t>(m)] +
+                                       Eigen::Vector3d(noise(random), noise(random), noise(random));
       markers.positions_m.block<1, 3>(frame, 3 * m) = position.transpose();
     }
   }
@@ -243,9 +244,11 @@ SimulatedTrial simulateTrial(const model::PutterModel& putter,
       const Eigen::Isometry3d labFromSensor =
           truth.labFromMat * bodyPose(placement, motion.at(t_s)) * baseFromSensor;
       const Eigen::Vector3d ahead =
-          (truth.labFromMat * bodyPose(placement, motion.at(t_s + h)) * baseFromSensor).translation();
+          (truth.labFromMat * bodyPose(placement, motion.at(t_s + h)) * baseFromSensor)
+              .translation();
       const Eigen::Vector3d behind =
-          (truth.labFromMat * bodyPose(placement, motion.at(t_s - h)) * baseFromSensor).translation();
+          (truth.labFromMat * bodyPose(placement, motion.at(t_s - h)) * baseFromSensor)
+              .translation();
       sensorTruth.orientation.emplace_back(labFromSensor.linear());
       sensorTruth.position_m.row(k) = labFromSensor.translation().transpose();
       sensorTruth.velocity_m_s.row(k) = ((ahead - behind) / (2.0 * h)).transpose();
@@ -258,7 +261,8 @@ SimulatedTrial simulateTrial(const model::PutterModel& putter,
     imu.rate_hz = settings.imuRate_hz;
     imu.rateSource = RateSource::SampleTimeFine;
     imu.sampleTimeTickRate_hz = kTickRate_hz;
-    for (double t_s : imu.time_s) imu.sampleTime_ticks.push_back(firstTick + std::llround(t_s * kTickRate_hz));
+    for (double t_s : imu.time_s)
+      imu.sampleTime_ticks.push_back(firstTick + std::llround(t_s * kTickRate_hz));
     imu.provenance.format = "simulated";
     imu.metadata["DeviceId"] = "00B4" + std::to_string(1000 + s);
     trial.imus.push_back(std::move(imu));
@@ -276,8 +280,8 @@ SimulatedTrial simulateTrial(const model::PutterModel& putter,
 }
 
 MarkerRecording simulateStaticCapture(const model::PutterModel& putter,
-                                      const TrialSimulationSettings& settings,
-                                      double duration_s, std::uint64_t seed) {
+                                      const TrialSimulationSettings& settings, double duration_s,
+                                      std::uint64_t seed) {
   validate(settings);
   model::requireValid(putter);
   std::mt19937_64 random(seed);
@@ -288,8 +292,8 @@ MarkerRecording simulateStaticCapture(const model::PutterModel& putter,
       placeAtAddress(putter, still, uniform(random, 0.0, 4.0) * kPi / 180.0);
   const Eigen::Isometry3d labFromMat =
       settings.randomMatPlacement ? randomLabFromMat(random) : Eigen::Isometry3d::Identity();
-  return captureMarkers(putter, motion, placement, labFromMat, settings.markers, 0.0,
-                        duration_s, random);
+  return captureMarkers(putter, motion, placement, labFromMat, settings.markers, 0.0, duration_s,
+                        random);
 }
 
 model::PutterModel perturbPutter(const model::PutterModel& nominal,

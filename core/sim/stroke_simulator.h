@@ -24,17 +24,17 @@
 namespace puttkin::sim {
 
 struct MarkerCaptureSettings {
-  double rate_hz = 100.0;                ///< 100-200 Hz
-  double noise_m = 0.0003;               ///< per coordinate, 1 sigma
+  double rate_hz = 100.0;                                ///< 100-200 Hz
+  double noise_m = 0.0003;                               ///< per coordinate, 1 sigma
   double startDelayMin_s = 0.15, startDelayMax_s = 0.6;  ///< the SP starts later...
   double stopEarlyMin_s = 0.15, stopEarlyMax_s = 0.6;    ///< ...and stops earlier
-  double meanGapsPerTrial = 3.0;         ///< occlusions (one marker, a short run of frames)
+  double meanGapsPerTrial = 3.0;  ///< occlusions (one marker, a short run of frames)
   double gapMin_s = 0.03, gapMax_s = 0.35;
 };
 
 /// The head's vibration after impact: a damped sine on the head IMU, not rigid motion.
 struct ImpactRing {
-  double accPerHeadSpeed_m_s2_per_m_s = 20.0;   ///< amplitude per m/s of head speed
+  double accPerHeadSpeed_m_s2_per_m_s = 20.0;  ///< amplitude per m/s of head speed
   double gyroPerHeadSpeed_rad_s_per_m_s = 0.3;
   double frequency_hz = 240.0;
   double decay_s = 0.012;
@@ -43,7 +43,7 @@ struct ImpactRing {
 struct TrialSimulationSettings {
   double truthRate_hz = 2000.0;  ///< >= 1 kHz; outputs average this many samples per interval
   double imuRate_hz = 100.0;
-  ImuErrorModel imuErrors;       ///< the same model for every IMU of the putter
+  ImuErrorModel imuErrors;  ///< the same model for every IMU of the putter
   MarkerCaptureSettings markers;
   ImpactRing ring;
   bool randomMatPlacement = true;  ///< otherwise the lab frame is the mat frame
@@ -55,7 +55,7 @@ struct SensorTruth {
   std::vector<Eigen::Quaterniond> orientation;  ///< sensor-to-lab
   Eigen::MatrixX3d position_m;
   Eigen::MatrixX3d velocity_m_s;
-  ImuErrorDraw errors;             ///< drawn errors (start biases, axis errors)
+  ImuErrorDraw errors;              ///< drawn errors (start biases, axis errors)
   Eigen::MatrixX3d gyroBias_rad_s;  ///< bias of every sample (it walks)
   Eigen::MatrixX3d accBias_m_s2;
 };
@@ -64,8 +64,8 @@ struct TrialTruth {
   std::vector<double> time_s;        ///< IMU clock
   std::vector<SensorTruth> sensors;  ///< in the model's sensor order
   StrokeProfile profile;
-  StrokePhases phases;               ///< on the IMU clock
-  double markerOffset_s = 0.0;       ///< t_sp = t_imu - markerOffset_s
+  StrokePhases phases;          ///< on the IMU clock
+  double markerOffset_s = 0.0;  ///< t_sp = t_imu - markerOffset_s
   Eigen::Isometry3d labFromMat = Eigen::Isometry3d::Identity();
   double truthRate_hz = 0.0;
 };
@@ -85,13 +85,13 @@ SimulatedTrial simulateTrial(const model::PutterModel& putter,
 /// A static capture of `putter` held still at address for `duration_s` (for calibration),
 /// with the marker noise and occlusions of `settings.markers`.
 MarkerRecording simulateStaticCapture(const model::PutterModel& putter,
-                                      const TrialSimulationSettings& settings,
-                                      double duration_s, std::uint64_t seed);
+                                      const TrialSimulationSettings& settings, double duration_s,
+                                      std::uint64_t seed);
 
 /// How far a real putter is from its hand-measured model.
 struct ModelPerturbation {
-  double length_m = 0.005;     ///< free lengths: uniform within +-
-  double angle_rad = 0.0175;   ///< free angles: uniform within +- (1 deg)
+  double length_m = 0.005;         ///< free lengths: uniform within +-
+  double angle_rad = 0.0175;       ///< free angles: uniform within +- (1 deg)
   double sensorMount_rad = 0.015;  ///< each IMU's mounting rotation: up to about 1 deg
 };
 

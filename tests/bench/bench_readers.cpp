@@ -31,9 +31,9 @@ std::string makeXsensExport(int rows) {
     std::snprintf(line, sizeof line,
                   "%05d\t%u\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t"
                   "%.6f\t%.6f\t%.6f\t%.6f\n",
-                  k % 65536, static_cast<unsigned>((1000000u + 100u * k) % 4294967296u),
-                  0.1 * s, 0.2 * c, 9.81 + 0.01 * s, 0.5 * c, -0.3 * s, 0.1, 0.41, -0.12,
-                  0.82, c, 0.0, 0.0, s);
+                  k % 65536, static_cast<unsigned>((1000000u + 100u * k) % 4294967296u), 0.1 * s,
+                  0.2 * c, 9.81 + 0.01 * s, 0.5 * c, -0.3 * s, 0.1, 0.41, -0.12, 0.82, c, 0.0, 0.0,
+                  s);
     text += line;
   }
   return text;
@@ -44,8 +44,8 @@ std::string makeNumericTable(int rows) {
   char line[256];
   for (int k = 0; k < rows; ++k) {
     const double t = k / 100.0;
-    std::snprintf(line, sizeof line, "%.4f %.6f %.6f %.6f %.6f %.6f %.6f\n", t,
-                  0.1 * std::sin(t), 0.2, 9.81, 0.5 * std::cos(t), -0.3, 0.1);
+    std::snprintf(line, sizeof line, "%.4f %.6f %.6f %.6f %.6f %.6f %.6f\n", t, 0.1 * std::sin(t),
+                  0.2, 9.81, 0.5 * std::cos(t), -0.3, 0.1);
     text += line;
   }
   return text;

@@ -3,12 +3,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <sys/wait.h>
 
 #include "tests/test_support.h"
 
@@ -30,7 +30,8 @@ ProcessResult runCli(const std::string& arguments) {
   if (!pipe) return result;
   std::array<char, 4096> buffer{};
   std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.out.append(buffer.data(), n);
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.out.append(buffer.data(), n);
   const int status = ::pclose(pipe);
   result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   std::ifstream errFile(errPath);
@@ -78,7 +79,8 @@ TEST(CliInspect, MalformedFileFailsNamingTheLine) {
   const auto path = std::filesystem::temp_directory_path() / "puttkin_cli_bad.txt";
   {
     std::ofstream out(path);
-    out << "// Update Rate: 100.0Hz\nPacketCounter\tAcc_X\tAcc_Y\tAcc_Z\n1\t0\t0\t9.81\n2\t0\tabc\t9.81\n";
+    out << "// Update Rate: "
+           "100.0Hz\nPacketCounter\tAcc_X\tAcc_Y\tAcc_Z\n1\t0\t0\t9.81\n2\t0\tabc\t9.81\n";
   }
   const ProcessResult result = runCli("inspect " + path.string());
   std::filesystem::remove(path);
@@ -88,8 +90,8 @@ TEST(CliInspect, MalformedFileFailsNamingTheLine) {
 }
 
 TEST(CliInspect, FileWithoutClockNeedsTheRateOption) {
-  const auto file = puttkin::test::externalData(
-      "opensim-core/xsens/MT_01200454_000-000_00B40DE4.txt");
+  const auto file =
+      puttkin::test::externalData("opensim-core/xsens/MT_01200454_000-000_00B40DE4.txt");
   PUTTKIN_REQUIRE_EXTERNAL(file);
   const ProcessResult without = runCli("inspect " + file.string());
   EXPECT_NE(without.exitCode, 0);
@@ -102,7 +104,8 @@ TEST(CliInspect, FileWithoutClockNeedsTheRateOption) {
 TEST(CliSimulate, WritesASessionAndRefusesBadArguments) {
   const auto folder = std::filesystem::temp_directory_path() / "puttkin_cli_simulate";
   std::filesystem::remove_all(folder);
-  const ProcessResult result = runCli("simulate --trials 2 --seed 3 --c3d --out " + folder.string());
+  const ProcessResult result =
+      runCli("simulate --trials 2 --seed 3 --c3d --out " + folder.string());
   ASSERT_EQ(result.exitCode, 0) << result.err;
   EXPECT_TRUE(std::filesystem::exists(folder / "session.json"));
   EXPECT_TRUE(std::filesystem::exists(folder / "trial_02" / "markers.c3d"));

@@ -19,7 +19,8 @@ ImuRecording makeRecording(std::size_t samples, double rate_hz) {
     imu.time_s.push_back(t);
     imu.acc_m_s2.row(row) << 0.3 * std::sin(t), -0.2 * std::cos(3 * t), 9.81 + 0.01 * t;
     imu.gyro_rad_s.row(row) << 1.5 * std::sin(2 * t), 0.01, -0.7 * std::cos(t);
-    imu.orientation.push_back(Eigen::Quaterniond(Eigen::AngleAxisd(0.1 * t, Eigen::Vector3d::UnitZ())));
+    imu.orientation.push_back(
+        Eigen::Quaterniond(Eigen::AngleAxisd(0.1 * t, Eigen::Vector3d::UnitZ())));
   }
   imu.hasAcc = imu.hasGyro = imu.hasOrientation = true;
   return imu;

@@ -53,7 +53,9 @@ struct MalformedCase {
   const char* reason;      ///< substring of the reason
 };
 
-std::string withLastLine(std::string file, const std::string& line) { return file + line; }
+std::string withLastLine(std::string file, const std::string& line) {
+  return file + line;
+}
 
 std::vector<MalformedCase> malformedCases() {
   constexpr std::size_t none = ReadError::kNoOffset;
@@ -66,18 +68,23 @@ std::vector<MalformedCase> malformedCases() {
       {"empty file", "", 0, none, "the file is empty"},
       {"header only", kXsensHeader, 0, none, "no data"},
       {"row cut mid-line", xsensFile(3) + "3\t1300\t0.01\n" + xsensRow(4), 8, none, "fields"},
-      {"binary junk", std::string("\x7f" "ELF\x02\x01\x01\0\0\0junk\xff\xfe", 17), 0, none,
-       "unrecognised format"},
-      {"comma rows under a tab header",
-       kXsensHeader + "0,1000,0.01,0,9.81,0.001,0.002,0.003\n", 5, none, "fields"},
+      {"binary junk",
+       std::string("\x7f"
+                   "ELF\x02\x01\x01\0\0\0junk\xff\xfe",
+                   17),
+       0, none, "unrecognised format"},
+      {"comma rows under a tab header", kXsensHeader + "0,1000,0.01,0,9.81,0.001,0.002,0.003\n", 5,
+       none, "fields"},
       {"non-numeric cell", withLastLine(xsensFile(2), xsensRow(2, "abc")), 7, none, "'abc'"},
       {"1e308", withLastLine(xsensFile(2), xsensRow(2, "1e308")), 7, none, "Acc_Y"},
       {"inf", withLastLine(xsensFile(2), xsensRow(2, "inf")), 7, none, "'inf'"},
       {"duplicate column",
-       "// MT Manager version: 2019.2.0\nPacketCounter\tAcc_X\tAcc_Y\tAcc_Z\tAcc_X\n1\t0\t0\t9.8\t0\n",
+       "// MT Manager version: "
+       "2019.2.0\nPacketCounter\tAcc_X\tAcc_Y\tAcc_Z\tAcc_X\n1\t0\t0\t9.8\t0\n",
        2, none, "twice"},
       {"missing column",
-       "// MT Manager version: 2019.2.0\nPacketCounter\tSampleTimeFine\tGyr_X\tGyr_Z\n1\t100\t0\t0\n",
+       "// MT Manager version: "
+       "2019.2.0\nPacketCounter\tSampleTimeFine\tGyr_X\tGyr_Z\n1\t100\t0\t0\n",
        2, none, "Gyr_Y"},
       {"non-monotonic time", numericBackwards, 3, none, "time"},
       {"C3D claiming a 1-GB data section, no frame in the file",

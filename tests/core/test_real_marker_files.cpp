@@ -33,7 +33,8 @@ TEST(RealMarkerFiles, PyomecaC3dAndNexusCsvAgree) {
         continue;
       }
       maxDifference_m = std::max(
-          maxDifference_m, (c3d.position(frame, marker) - csv.position(frame, marker)).cwiseAbs().maxCoeff());
+          maxDifference_m,
+          (c3d.position(frame, marker) - csv.position(frame, marker)).cwiseAbs().maxCoeff());
     }
   }
   EXPECT_EQ(gapsInBoth, 305u);

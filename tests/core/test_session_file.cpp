@@ -22,8 +22,8 @@ TEST(SessionFile, RoundTripKeepsRelativePaths) {
   session.folder = "/data/lab";
   session.modelFile = "/data/lab/model.json";
   session.staticCaptureFile = "static/capture.c3d";
-  session.trials.push_back({"t1", {{"shaft", "/data/lab/t1/s.txt"}, {"head", "t1/h.txt"}},
-                            "/elsewhere/m.csv", ""});
+  session.trials.push_back(
+      {"t1", {{"shaft", "/data/lab/t1/s.txt"}, {"head", "t1/h.txt"}}, "/elsewhere/m.csv", ""});
   const io::Session read = io::parseSession(io::formatSession(session), "s.json");
   EXPECT_EQ(read.name, "lab day");
   EXPECT_EQ(read.modelFile, "model.json");
@@ -77,7 +77,8 @@ TEST(SimulatedSession, EveryWrittenFileReadsBackThroughTheReaders) {
   EXPECT_EQ(staticCapture.markerCount(), 16u);
   for (const io::SessionTrial& trial : session.trials) {
     SCOPED_TRACE(trial.name);
-    const auto truth = nlohmann::json::parse(io::readFileBytes(session.resolve(trial.truthFile).string()));
+    const auto truth =
+        nlohmann::json::parse(io::readFileBytes(session.resolve(trial.truthFile).string()));
     std::vector<std::size_t> sizes;
     for (const auto& [sensor, file] : trial.imuFiles) {
       const ImuRecording imu = io::readImuFile(session.resolve(file).string());

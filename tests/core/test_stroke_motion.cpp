@@ -61,9 +61,9 @@ TEST(StrokeMotion, TremorStaysWithinStationarity) {
   double maxHeadSpeed = 0.0;
   for (double t = 0.0; t < motion.phases().takeaway_s; t += 1e-3) {
     const StrokeSample a = motion.at(t), b = motion.at(t + 1e-4);
-    const Eigen::Vector3d head = profile.pivotToHead_m *
-                                     (b.tremorRotation_rad - a.tremorRotation_rad) +
-                                 (b.tremorShift_m - a.tremorShift_m);
+    const Eigen::Vector3d head =
+        profile.pivotToHead_m * (b.tremorRotation_rad - a.tremorRotation_rad) +
+        (b.tremorShift_m - a.tremorShift_m);
     maxHeadSpeed = std::max(maxHeadSpeed, head.norm() / 1e-4);
   }
   EXPECT_GT(maxHeadSpeed, 0.2e-3);  // the putter is not frozen at address...

@@ -90,7 +90,8 @@ IntegrationError integrateAgainstTruth(const ImuRecording& imu, const SensorTrut
 // integrator can place it within it: there the bound is 1.5 mm.
 TEST(StrokeSimulator, PerfectOutputsIntegrateBackToTheTruth) {
   const model::PutterModel putter = nominalPutter();
-  for (const auto& [rate_hz, positionBound_m] : {std::pair{200.0, 1e-3}, std::pair{100.0, 1.5e-3}}) {
+  for (const auto& [rate_hz, positionBound_m] :
+       {std::pair{200.0, 1e-3}, std::pair{100.0, 1.5e-3}}) {
     TrialSimulationSettings settings = perfectSettings();
     settings.imuRate_hz = rate_hz;
     for (std::uint64_t seed : {1u, 2u, 3u, 4u, 5u}) {
@@ -136,17 +137,19 @@ TEST(StrokeSimulator, TheTwoImusObeyTheRigidBodyRelations) {
     // A finite-difference alpha of interval means cannot follow the 3-ms ball contact.
     if (std::abs(shaft.time_s[static_cast<std::size_t>(k)] - impact_s) < 0.025) continue;
     const Eigen::Vector3d w = shaft.gyro_rad_s.row(k).transpose();
-    maxRateError = std::max(
-        maxRateError, (relative.rotation.transpose() * w - head.gyro_rad_s.row(k).transpose()).norm());
+    maxRateError =
+        std::max(maxRateError,
+                 (relative.rotation.transpose() * w - head.gyro_rad_s.row(k).transpose()).norm());
     const Eigen::Vector3d alpha =
         (shaft.gyro_rad_s.row(k + 1) - shaft.gyro_rad_s.row(k - 1)).transpose() / (2 * dt);
     const Eigen::Vector3d& r = relative.leverArm_m;
-    const Eigen::Vector3d predicted = relative.rotation.transpose() *
-                                      (shaft.acc_m_s2.row(k).transpose() + alpha.cross(r) +
-                                       w.cross(w.cross(r)));
+    const Eigen::Vector3d predicted =
+        relative.rotation.transpose() *
+        (shaft.acc_m_s2.row(k).transpose() + alpha.cross(r) + w.cross(w.cross(r)));
     const double forceError = (predicted - head.acc_m_s2.row(k).transpose()).norm();
     maxForceError = std::max(maxForceError, forceError);
-    maxForce = std::max(maxForce, (head.acc_m_s2.row(k).transpose() - shaft.acc_m_s2.row(k).transpose()).norm());
+    maxForce = std::max(
+        maxForce, (head.acc_m_s2.row(k).transpose() - shaft.acc_m_s2.row(k).transpose()).norm());
   }
   EXPECT_LT(maxRateError, 1e-9);
   // Interval means and a finite-difference alpha leave a small residue (largest where the
@@ -204,7 +207,8 @@ TEST(StrokeSimulator, TheStaticCaptureCalibratesThePerturbedPutter) {
   const model::CalibrationResult result = model::calibrate(nominal, capture);
   ASSERT_TRUE(result.usable) << result.solverMessage;
   for (const model::ParameterEstimate& estimate : result.parameters) {
-    const double truth = truePutter.rows[estimate.parameter.row].values[estimate.parameter.parameter];
+    const double truth =
+        truePutter.rows[estimate.parameter.row].values[estimate.parameter.parameter];
     const double error = estimate.estimate - truth;
     if (model::isAngle(estimate.parameter.parameter)) {
       EXPECT_LT(std::abs(error) * kRadToDeg, 0.2) << estimate.parameter.name();
@@ -219,7 +223,8 @@ TEST(StrokeSimulator, TheStaticCaptureCalibratesThePerturbedPutter) {
 TEST(StrokeSimulator, WrittenFilesReadBackToTheSameNumbers) {
   const SimulatedTrial trial = simulateTrial(nominalPutter(), TrialSimulationSettings{}, 13);
   for (const ImuRecording& imu : trial.imus) {
-    const auto read = std::get<ImuRecording>(io::readRecording(io::writeXsensMtManager(imu), "imu.txt"));
+    const auto read =
+        std::get<ImuRecording>(io::readRecording(io::writeXsensMtManager(imu), "imu.txt"));
     ASSERT_EQ(read.size(), imu.size());
     EXPECT_LT((read.acc_m_s2 - imu.acc_m_s2).cwiseAbs().maxCoeff(), 0.51e-6);
     EXPECT_LT((read.gyro_rad_s - imu.gyro_rad_s).cwiseAbs().maxCoeff(), 0.51e-6);
@@ -227,7 +232,9 @@ TEST(StrokeSimulator, WrittenFilesReadBackToTheSameNumbers) {
               imu.sampleTime_ticks.back() - imu.sampleTime_ticks.front());
   }
   const MarkerRecording& markers = trial.markers;
-  const auto gapMask = [](const MarkerRecording& m) { return m.positions_m.array().isNaN().eval(); };
+  const auto gapMask = [](const MarkerRecording& m) {
+    return m.positions_m.array().isNaN().eval();
+  };
   for (const auto& [content, tolerance_m] :
        {std::pair{io::writeViconCsv(markers), 1e-9}, std::pair{io::writeC3d(markers), 2e-7}}) {
     const auto read = std::get<MarkerRecording>(io::readRecording(content, "markers"));
@@ -236,7 +243,10 @@ TEST(StrokeSimulator, WrittenFilesReadBackToTheSameNumbers) {
     ASSERT_EQ(read.frameCount(), markers.frameCount());
     EXPECT_TRUE((gapMask(read) == gapMask(markers)).all());
     const Eigen::ArrayXXd difference =
-        (read.positions_m - markers.positions_m).array().isNaN().select(0.0, (read.positions_m - markers.positions_m).array());
+        (read.positions_m - markers.positions_m)
+            .array()
+            .isNaN()
+            .select(0.0, (read.positions_m - markers.positions_m).array());
     EXPECT_LT(difference.abs().maxCoeff(), tolerance_m);
   }
   EXPECT_GT(markers.gapCount(), 0u);

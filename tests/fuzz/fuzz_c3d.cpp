@@ -5,8 +5,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace puttkin;
-  fuzz::readIgnoringReadErrors(data, size, [](std::string_view content) {
-    io::readC3d(content, "fuzz-input");
-  });
+  fuzz::readIgnoringReadErrors(
+      data, size, [](std::string_view content) { io::readC3d(content, "fuzz-input"); });
   return 0;
 }

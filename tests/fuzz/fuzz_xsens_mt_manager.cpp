@@ -5,9 +5,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace puttkin;
-  fuzz::readIgnoringReadErrors(data, size, [](std::string_view content) {
-    io::readXsensMtManager(content, "fuzz-input");
-  });
+  fuzz::readIgnoringReadErrors(
+      data, size, [](std::string_view content) { io::readXsensMtManager(content, "fuzz-input"); });
   fuzz::readIgnoringReadErrors(data, size, [](std::string_view content) {
     io::ImuReadOptions options;
     options.rate_hz = 100.0;

@@ -1,11 +1,11 @@
 // The real main window, shown on a (virtual) X display and looked at like a user would.
 
+#include <QVTKOpenGLNativeWidget.h>
 #include <QDir>
 #include <QImage>
 #include <QMenuBar>
 #include <QSurfaceFormat>
 #include <QTest>
-#include <QVTKOpenGLNativeWidget.h>
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 #include "ui/view3d/putter_view.h"
 
-#include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
+#include <QVBoxLayout>
 
 #include <vtkActor.h>
 #include <vtkAxesActor.h>
