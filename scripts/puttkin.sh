@@ -7,6 +7,8 @@ set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
+# Let ccache hit across clones in other folders (CI builds a fresh clone each time).
+export CCACHE_BASEDIR="$here" CCACHE_NOHASHDIR=true
 
 # Debian 12 packages the build, the tests and the packaging need.
 packages=(

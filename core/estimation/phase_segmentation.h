@@ -1,0 +1,131 @@
+#pragma once
+// Phase segmentation of one putting stroke from the two IMUs' own signals (no markers, no
+// truth): the static window at address, the swing, the static window at the finish, the top
+// of the backswing and the impact. The pipelines need the static windows for the filter's
+// initial tilt and gyro offset and for their constraints (METHOD sections 4 and 6), the swing
+// for the head-height constraint and the swing-phase errors, and the events for tempo and
+// impact metrics (METHOD section 10).
+//
+// How:
+//  - Static: the centred moving mean of the gyro norm |w| of BOTH IMUs is below a threshold.
+//    A static window is a run of such samples, less a margin on the side towards the swing
+//    (where the putter starts or stops moving more slowly than any threshold can see), at
+//    least a minimum duration long after the trim.
+//  - Swing: the fastest moving-mean shaft rate must exceed a swing threshold. The static
+//    window before the swing is the last long-enough run ending before that sample, the one
+//    after is the first starting after it; the swing is everything between the two trimmed
+//    windows, so [staticBefore, swing, staticAfter] are contiguous.
+//  - Top of the backswing: the swing-plane rate is the shaft gyro (less its mean over the
+//    static window before) projected on its dominant principal axis over the swing, signed
+//    so that the fastest rate is forward (a putter comes through faster than it goes back).
+//    The top is its last sign change from back to forward before the fastest forward rate.
+//  - Impact: the ball contact and the ringing of the head after it make a jump in the head's
+//    specific force. The impact sample is the onset of the largest jerk |f_k - f_{k-1}| / dt
+//    near the fastest forward rate.
+//
+// Samples are taken as interval means (MTw, METHOD section 11): sample k stands for
+// [t_k - dt/2, t_k + dt/2].
+//
+// Threads: a pure function; call it from any thread.
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+
+#include "core/data/imu_recording.h"
+
+namespace puttkin::estimation {
+
+/// Every threshold and margin of segmentPhases(). SI units.
+struct PhaseSegmentationSettings {
+  /// Length of the centred moving mean of the gyro norm that the static test and the swing
+  /// test look at, s (> 0). Default 0.1: long enough to average the gyro noise and the hand
+  /// tremor, short against the 0.5-1.0 s of a backswing.
+  double rateSmoothingWindow_s = 0.1;
+  /// A sample is static when the moving-mean gyro norm of both IMUs is below this, rad/s
+  /// (> 0). Default 0.05 (2.9 deg/s): above an MTw's turn-on bias (0.2 deg/s per axis) and
+  /// a still hand's tremor, below the rate a putter reaches within 0.2 s of its takeaway.
+  double staticRateThreshold_rad_s = 0.05;
+  /// Trimmed off each static window on the side towards the swing, s (>= 0). Default 0.3:
+  /// a putter leaves address and settles at the finish as a smooth ramp of rate, which on a
+  /// slow stroke stays below the static threshold for up to about 0.27 s (simulated, 300
+  /// trials).
+  double staticMargin_s = 0.3;
+  /// Shortest static window (after the trim) accepted before and after the swing, s (> 0).
+  /// Default 1.0: the filter's initial tilt and the static constraints average over it.
+  double minimumStaticDuration_s = 1.0;
+  /// A recording holds a swing when its fastest moving-mean shaft rate exceeds this, rad/s
+  /// (> staticRateThreshold_rad_s). Default 0.2 (11 deg/s): a head speed of about 0.25 m/s,
+  /// half that of a short putt.
+  double minimumSwingRate_rad_s = 0.2;
+  /// The impact is looked for within this time of the fastest forward rate, s (> 0).
+  /// Default 0.1: the fastest rate comes within a sample or two of the ball contact, and the
+  /// window keeps the search clear of the top and of the follow-through.
+  double impactSearchHalfWidth_s = 0.1;
+  /// The impact's onset is the earliest sample, at most impactOnsetLookback_s before the
+  /// largest jerk, whose jerk is at least this fraction of the largest (0 < fraction <= 1).
+  /// Default 0.5: the contact's jump and the ring after it exceed half the peak, the
+  /// smooth swing before it rarely does.
+  double impactOnsetFraction = 0.5;
+  /// How far before the largest jerk its onset may lie, s (>= 0). Default 0.02: the largest
+  /// jump comes within two samples (at 100 Hz) of the contact; looking further back only
+  /// finds the swing's own jerk in short, slow downswings.
+  double impactOnsetLookback_s = 0.02;
+};
+
+/// Samples [begin, end) of the recording. begin_s is the time of sample `begin`; end_s that
+/// of sample `end` (one period past the last sample when the range ends the recording), so
+/// end_s - begin_s is the duration.
+struct SampleRange {
+  std::size_t begin = 0;
+  std::size_t end = 0;
+  double begin_s = 0.0;
+  double end_s = 0.0;
+
+  std::size_t size() const { return end - begin; }
+  double duration_s() const { return end_s - begin_s; }
+};
+
+/// One instant of the stroke: the nearest sample and the time on the IMU clock (s).
+struct PhaseEvent {
+  std::size_t sample = 0;
+  double time_s = 0.0;
+};
+
+/// What segmentPhases() finds. Indices are samples of the recordings given to it.
+struct PhaseSegmentation {
+  SampleRange staticBefore;  ///< still at address, margin trimmed
+  SampleRange swing;         ///< from staticBefore.end to staticAfter.begin
+  SampleRange staticAfter;   ///< still at the finish, margin trimmed
+  /// Top of the backswing: time_s is the zero crossing of the swing-plane rate, interpolated
+  /// linearly between the two samples around it; sample is the one nearer to it.
+  PhaseEvent top;
+  /// Ball contact: the first sample whose interval holds the contact's jump in the head's
+  /// specific force; time_s is that sample's time.
+  PhaseEvent impact;
+  /// Dominant axis of the shaft's rotation during the swing, unit vector in the shaft's
+  /// sensor frame, signed so that the forward swing turns positively about it.
+  Eigen::Vector3d swingAxis_shaft = Eigen::Vector3d::UnitX();
+};
+
+/// A recording that does not hold a stroke segmentPhases() can accept: no swing, no long
+/// enough static window before or after it, or no top of the backswing. what() says which,
+/// with the numbers, e.g. "no static phase of at least 1.0 s before the swing (longest:
+/// 0.4 s after trimming 0.3 s next to the swing)".
+class PhaseError : public std::runtime_error {
+ public:
+  explicit PhaseError(const std::string& reason) : std::runtime_error(reason) {}
+};
+
+/// Segments the stroke recorded by the shaft and head IMUs, which must be aligned sample by
+/// sample (the same clock, rate and number of samples; dropped packets filled).
+/// Throws std::invalid_argument when the settings are out of the ranges documented on
+/// them, a recording lacks gyroscope data (the head also accelerometer data) or holds a
+/// non-finite value, or the two differ in sample count or rate; PhaseError when the
+/// recordings hold no stroke as described above.
+PhaseSegmentation segmentPhases(const ImuRecording& shaft, const ImuRecording& head,
+                                const PhaseSegmentationSettings& settings = {});
+
+}  // namespace puttkin::estimation

@@ -1,0 +1,225 @@
+#include "core/validation/marker_reference.h"
+
+#include <limits>
+#include <optional>
+#include <stdexcept>
+
+#include "core/validation/rigid_fit.h"
+
+namespace puttkin::validation {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::size_t kMinFitMarkers = 3;
+
+/// The name after the last ':' ("Putter:heel" -> "heel").
+std::string withoutSubject(const std::string& recordingName) {
+  const std::size_t colon = recordingName.rfind(':');
+  return colon == std::string::npos ? recordingName : recordingName.substr(colon + 1);
+}
+
+/// The recording's column of every model marker (nothing when absent); notes what does not
+/// match.
+std::vector<std::optional<std::size_t>> matchMarkers(const model::PutterModel& model,
+                                                     const MarkerRecording& markers,
+                                                     std::vector<std::string>& notes) {
+  std::vector<std::optional<std::size_t>> recordingIndexOfModel(model.markers.size());
+  std::string ignored;
+  for (std::size_t j = 0; j < markers.markerCount(); ++j) {
+    const auto modelIndex = model.findMarker(withoutSubject(markers.names[j]));
+    if (!modelIndex) {
+      ignored += (ignored.empty() ? "" : ", ") + markers.names[j];
+      continue;
+    }
+    if (recordingIndexOfModel[*modelIndex]) {
+      throw std::invalid_argument("recording markers '" +
+                                  markers.names[*recordingIndexOfModel[*modelIndex]] + "' and '" +
+                                  markers.names[j] + "' both match the model's marker '" +
+                                  model.markers[*modelIndex].name + "'");
+    }
+    recordingIndexOfModel[*modelIndex] = j;
+  }
+  if (!ignored.empty()) notes.push_back("recording markers not in the model, ignored: " + ignored);
+  for (std::size_t m = 0; m < model.markers.size(); ++m) {
+    if (!recordingIndexOfModel[m]) {
+      notes.push_back("model marker '" + model.markers[m].name + "' is not in the recording");
+    }
+  }
+  return recordingIndexOfModel;
+}
+
+/// Markers fitted together: their recording columns and their positions in the putter's body
+/// frame (frame 0 at zero joint angles, in which the whole rigid putter is fixed).
+struct MarkerSet {
+  std::vector<std::size_t> recordingIndex;
+  Eigen::Matrix3Xd body_m;
+
+  std::size_t size() const { return recordingIndex.size(); }
+};
+
+template <typename Predicate>
+MarkerSet markerSet(const model::PutterModel& model, const model::PutterFrames& body,
+                    const std::vector<std::optional<std::size_t>>& recordingIndexOfModel,
+                    Predicate belongs) {
+  MarkerSet set;
+  std::vector<Eigen::Vector3d> positions;
+  for (std::size_t m = 0; m < model.markers.size(); ++m) {
+    if (!recordingIndexOfModel[m] || !belongs(model.markers[m])) continue;
+    set.recordingIndex.push_back(*recordingIndexOfModel[m]);
+    positions.push_back(body.markers_m[m]);
+  }
+  set.body_m.resize(3, static_cast<Eigen::Index>(positions.size()));
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    set.body_m.col(static_cast<Eigen::Index>(i)) = positions[i];
+  }
+  return set;
+}
+
+RigidFitResult fitFrame(const MarkerSet& set, const MarkerRecording& markers, std::size_t frame) {
+  Eigen::Matrix3Xd measured_m(3, static_cast<Eigen::Index>(set.size()));
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    measured_m.col(static_cast<Eigen::Index>(i)) = markers.position(frame, set.recordingIndex[i]);
+  }
+  return fitRigid(set.body_m, measured_m);
+}
+
+bool acceptable(const RigidFitResult& fit, const MarkerReferenceOptions& options) {
+  return fit.ok() && fit.pointsUsed >= options.minMarkers && fit.rms_m <= options.maxFitRms_m;
+}
+
+void validate(const model::PutterModel& model, const MarkerRecording& markers,
+              const MarkerReferenceOptions& options) {
+  model::requireValid(model);
+  if (!(markers.rate_hz > 0.0)) {
+    throw std::invalid_argument("marker reference: the recording's rate must be positive");
+  }
+  if (markers.positions_m.cols() != static_cast<Eigen::Index>(3 * markers.markerCount())) {
+    throw std::invalid_argument("marker reference: " + std::to_string(markers.markerCount()) +
+                                " marker names but " + std::to_string(markers.positions_m.cols()) +
+                                " position columns");
+  }
+  if (options.minMarkers < kMinFitMarkers) {
+    throw std::invalid_argument("marker reference: minMarkers must be at least 3");
+  }
+  if (!(options.maxFitRms_m > 0.0)) {
+    throw std::invalid_argument("marker reference: maxFitRms_m must be positive");
+  }
+}
+
+/// An empty (all invalid) trajectory of `frames` frames on the SP clock.
+Trajectory invalidTrajectory(std::size_t frames, double rate_hz) {
+  Trajectory trajectory;
+  for (std::size_t j = 0; j < frames; ++j)
+    trajectory.time_s.push_back(static_cast<double>(j) / rate_hz);
+  trajectory.orientation.assign(frames, Eigen::Quaterniond(kNaN, kNaN, kNaN, kNaN));
+  trajectory.position_m.setConstant(static_cast<Eigen::Index>(frames), 3, kNaN);
+  trajectory.velocity_m_s.setConstant(static_cast<Eigen::Index>(frames), 3, kNaN);
+  trajectory.valid.assign(frames, false);
+  return trajectory;
+}
+
+/// Central differences of the positions where both neighbours are valid.
+void fillVelocity(Trajectory& trajectory) {
+  for (std::size_t j = 1; j + 1 < trajectory.size(); ++j) {
+    if (!trajectory.isValid(j - 1) || !trajectory.isValid(j + 1)) continue;
+    const auto before = static_cast<Eigen::Index>(j - 1), after = static_cast<Eigen::Index>(j + 1);
+    trajectory.velocity_m_s.row(static_cast<Eigen::Index>(j)) =
+        (trajectory.position_m.row(after) - trajectory.position_m.row(before)) /
+        (trajectory.time_s[j + 1] - trajectory.time_s[j - 1]);
+  }
+}
+
+}  // namespace
+
+MarkerReference computeMarkerReference(const model::PutterModel& model,
+                                       const MarkerRecording& markers,
+                                       const MarkerReferenceOptions& options) {
+  validate(model, markers, options);
+  MarkerReference reference;
+  reference.rate_hz = markers.rate_hz;
+  const std::vector<std::optional<std::size_t>> recordingIndexOfModel =
+      matchMarkers(model, markers, reference.notes);
+  const model::PutterFrames body = model::forwardKinematics(model, model::zeroPose(model));
+  const std::size_t firstRigidLink = model.revoluteCount();
+  const std::size_t frames = markers.frameCount();
+
+  const bool usePlate = options.mode != ReferenceMode::WholePutterOnly;
+  const bool useWholePutter = options.mode != ReferenceMode::PlateOnly;
+  // One whole-putter fit per frame serves every sensor.
+  std::vector<RigidFitResult> wholePutterFits;
+  if (useWholePutter) {
+    const MarkerSet wholePutter = markerSet(
+        model, body, recordingIndexOfModel,
+        [firstRigidLink](const model::Marker& marker) { return marker.link >= firstRigidLink; });
+    if (wholePutter.size() < options.minMarkers) {
+      reference.notes.push_back("only " + std::to_string(wholePutter.size()) +
+                                " markers of the rigid putter are in the recording");
+    }
+    for (std::size_t j = 0; j < frames; ++j)
+      wholePutterFits.push_back(fitFrame(wholePutter, markers, j));
+  }
+
+  for (std::size_t s = 0; s < model.sensors.size(); ++s) {
+    const model::Sensor& sensor = model.sensors[s];
+    const Eigen::Isometry3d& sensorInBody = body.sensors[s];
+    const MarkerSet plate =
+        markerSet(model, body, recordingIndexOfModel,
+                  [&sensor](const model::Marker& marker) { return marker.link == sensor.link; });
+    if (usePlate && plate.size() < options.minMarkers) {
+      reference.notes.push_back("sensor '" + sensor.name + "' has " + std::to_string(plate.size()) +
+                                " plate markers in the recording");
+    }
+    // A sensor on a joint link does not move with the rigid putter.
+    const bool onRigidPutter = sensor.link >= firstRigidLink;
+    if (useWholePutter && !onRigidPutter) {
+      reference.notes.push_back("sensor '" + sensor.name +
+                                "' is not on the rigid putter: no whole-putter fit");
+    }
+
+    SensorReference sensorReference;
+    sensorReference.name = sensor.name;
+    sensorReference.trajectory = invalidTrajectory(frames, markers.rate_hz);
+    sensorReference.source.assign(frames, FitSource::Skipped);
+    sensorReference.fitRms_m.assign(frames, kNaN);
+    sensorReference.markersUsed.assign(frames, 0);
+    Trajectory& trajectory = sensorReference.trajectory;
+    for (std::size_t j = 0; j < frames; ++j) {
+      RigidFitResult fit;
+      if (usePlate) fit = fitFrame(plate, markers, j);
+      if (acceptable(fit, options)) {
+        sensorReference.source[j] = FitSource::Plate;
+        ++sensorReference.framesByPlate;
+      } else if (useWholePutter && onRigidPutter && acceptable(wholePutterFits[j], options)) {
+        fit = wholePutterFits[j];
+        sensorReference.source[j] = FitSource::WholePutter;
+        ++sensorReference.framesByWholePutter;
+      } else {
+        ++sensorReference.framesSkipped;
+        continue;
+      }
+      const Eigen::Isometry3d sensorToLab = fit.bodyToWorld * sensorInBody;
+      trajectory.orientation[j] = Eigen::Quaterniond(sensorToLab.linear());
+      trajectory.position_m.row(static_cast<Eigen::Index>(j)) =
+          sensorToLab.translation().transpose();
+      trajectory.valid[j] = true;
+      sensorReference.fitRms_m[j] = fit.rms_m;
+      sensorReference.markersUsed[j] = fit.pointsUsed;
+    }
+    fillVelocity(trajectory);
+    sensorReference.angularSpeed_rad_s = angularSpeed_rad_s(trajectory);
+    reference.sensors.push_back(std::move(sensorReference));
+  }
+  return reference;
+}
+
+std::vector<double> angularSpeed_rad_s(const Trajectory& trajectory) {
+  std::vector<double> speed(trajectory.size(), kNaN);
+  for (std::size_t k = 1; k + 1 < trajectory.size(); ++k) {
+    if (!trajectory.isValid(k - 1) || !trajectory.isValid(k + 1)) continue;
+    speed[k] = trajectory.orientation[k - 1].angularDistance(trajectory.orientation[k + 1]) /
+               (trajectory.time_s[k + 1] - trajectory.time_s[k - 1]);
+  }
+  return speed;
+}
+
+}  // namespace puttkin::validation
