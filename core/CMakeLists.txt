@@ -7,6 +7,10 @@ add_library(puttkin_core STATIC
   data/recordings.cpp
   estimation/madgwick.cpp
   estimation/madgwick.h
+  estimation/phase_segmentation.cpp
+  estimation/phase_segmentation.h
+  estimation/strapdown.cpp
+  estimation/strapdown.h
   io/atomic_file.cpp
   io/atomic_file.h
   io/c3d_format.h
@@ -53,6 +57,18 @@ add_library(puttkin_core STATIC
   sim/session_writer.h
   sim/stroke_simulator.cpp
   sim/stroke_simulator.h
+  validation/frame_alignment.cpp
+  validation/frame_alignment.h
+  validation/marker_reference.cpp
+  validation/marker_reference.h
+  validation/metrics.cpp
+  validation/metrics.h
+  validation/resample.cpp
+  validation/resample.h
+  validation/rigid_fit.cpp
+  validation/rigid_fit.h
+  validation/time_sync.cpp
+  validation/time_sync.h
 )
 add_library(Puttkin::core ALIAS puttkin_core)
 target_include_directories(puttkin_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -12,20 +12,28 @@ add_executable(puttkin_core_tests
   core/test_calibration.cpp
   core/test_csv_table_writer.cpp
   core/test_file_format.cpp
+  core/test_frame_alignment.cpp
   core/test_imu_timebase.cpp
   core/test_imu_writers.cpp
   core/test_madgwick.cpp
   core/test_madgwick_broad.cpp
   core/test_malformed_inputs.cpp
+  core/test_marker_reference.cpp
   core/test_numeric_table_reader.cpp
+  core/test_phase_segmentation.cpp
   core/test_putter_model.cpp
   core/test_putter_model_json.cpp
   core/test_real_marker_files.cpp
   core/test_recording_summary.cpp
+  core/test_resample.cpp
+  core/test_rigid_fit.cpp
   core/test_session_file.cpp
   core/test_stroke_motion.cpp
   core/test_stroke_simulator.cpp
+  core/test_strapdown.cpp
   core/test_text.cpp
+  core/test_time_sync.cpp
+  core/test_validation_metrics.cpp
   core/test_vicon_csv_reader.cpp
   core/test_vicon_csv_writer.cpp
   core/test_xsens_dot_reader.cpp

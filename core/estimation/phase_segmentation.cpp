@@ -59,16 +59,16 @@ void requireAlignedRecordings(const ImuRecording& shaft, const ImuRecording& hea
       static_cast<std::size_t>(shaft.gyro_rad_s.rows()) != shaft.size() ||
       static_cast<std::size_t>(head.gyro_rad_s.rows()) != head.size() ||
       static_cast<std::size_t>(head.acc_m_s2.rows()) != head.size()) {
-    throw std::invalid_argument("phase segmentation: the recordings must hold the same number "
-                                "(>= 2) of samples; shaft " + std::to_string(shaft.size()) +
-                                ", head " + std::to_string(head.size()));
+    throw std::invalid_argument(
+        "phase segmentation: the recordings must hold the same number "
+        "(>= 2) of samples; shaft " +
+        std::to_string(shaft.size()) + ", head " + std::to_string(head.size()));
   }
   if (!(std::isfinite(shaft.rate_hz) && shaft.rate_hz > 0.0 &&
         std::abs(head.rate_hz / shaft.rate_hz - 1.0) <= 1e-6)) {
     throw std::invalid_argument("phase segmentation: the recordings must share one rate > 0");
   }
-  if (!shaft.gyro_rad_s.allFinite() || !head.gyro_rad_s.allFinite() ||
-      !head.acc_m_s2.allFinite()) {
+  if (!shaft.gyro_rad_s.allFinite() || !head.gyro_rad_s.allFinite() || !head.acc_m_s2.allFinite()) {
     throw std::invalid_argument("phase segmentation: a recording holds a non-finite value");
   }
 }
@@ -155,8 +155,8 @@ SampleRange staticWindow(const std::vector<Run>& runs, std::size_t fastestSample
   if (!chosen) {
     throw PhaseError("no static phase of at least " +
                      formatShort(settings.minimumStaticDuration_s) + " s " +
-                     (side == Side::BeforeSwing ? "before" : "after") + " the swing (longest: " +
-                     formatShort(longest_s) + " s after trimming " +
+                     (side == Side::BeforeSwing ? "before" : "after") +
+                     " the swing (longest: " + formatShort(longest_s) + " s after trimming " +
                      formatShort(settings.staticMargin_s) + " s next to the swing)");
   }
   return *chosen;
@@ -237,20 +237,21 @@ PhaseSegmentation segmentPhases(const ImuRecording& shaft, const ImuRecording& h
     }
   }
   if (!lastBack) {
-    throw PhaseError("no top of the backswing: the swing-plane rate does not turn from back "
-                     "to forward before the fastest forward rate (at " +
-                     formatShort(clock.at(fastestForward)) + " s)");
+    throw PhaseError(
+        "no top of the backswing: the swing-plane rate does not turn from back "
+        "to forward before the fastest forward rate (at " +
+        formatShort(clock.at(fastestForward)) + " s)");
   }
   const double back = forwardRate_rad_s[*lastBack], forward = forwardRate_rad_s[*lastBack + 1];
   const double crossingFraction = -back / (forward - back);
   result.top.sample = crossingFraction < 0.5 ? *lastBack : *lastBack + 1;
-  result.top.time_s = clock.at(*lastBack) +
-                      crossingFraction * (clock.at(*lastBack + 1) - clock.at(*lastBack));
+  result.top.time_s =
+      clock.at(*lastBack) + crossingFraction * (clock.at(*lastBack + 1) - clock.at(*lastBack));
 
   // Impact: onset of the largest jerk of the head near the fastest forward rate.
   const std::size_t searchHalfWidth = clock.samples(settings.impactSearchHalfWidth_s);
-  const std::size_t searchBegin = std::max(
-      result.top.sample + 1, fastestForward - std::min(fastestForward, searchHalfWidth));
+  const std::size_t searchBegin =
+      std::max(result.top.sample + 1, fastestForward - std::min(fastestForward, searchHalfWidth));
   const std::size_t searchEnd = std::min(result.swing.end, fastestForward + searchHalfWidth + 1);
   std::vector<double> jerk_m_s3(count, 0.0);
   for (std::size_t k = searchBegin; k < searchEnd; ++k) {
@@ -261,8 +262,9 @@ PhaseSegmentation segmentPhases(const ImuRecording& shaft, const ImuRecording& h
   // 100 Hz the ring after the contact aliases into alternating large and small jumps.
   const std::size_t largestJerk = argMax(jerk_m_s3, searchBegin, searchEnd);
   const double onsetJerk_m_s3 = settings.impactOnsetFraction * jerk_m_s3[largestJerk];
-  std::size_t impact = std::max(
-      searchBegin, largestJerk - std::min(largestJerk, clock.samples(settings.impactOnsetLookback_s)));
+  std::size_t impact =
+      std::max(searchBegin,
+               largestJerk - std::min(largestJerk, clock.samples(settings.impactOnsetLookback_s)));
   while (jerk_m_s3[impact] < onsetJerk_m_s3) ++impact;
   result.impact = {impact, clock.at(impact)};
   return result;

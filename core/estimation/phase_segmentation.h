@@ -19,9 +19,12 @@
 //    static window before) projected on its dominant principal axis over the swing, signed
 //    so that the fastest rate is forward (a putter comes through faster than it goes back).
 //    The top is its last sign change from back to forward before the fastest forward rate.
-//  - Impact: the ball contact and the ringing of the head after it make a jump in the head's
-//    specific force. The impact sample is the onset of the largest jerk |f_k - f_{k-1}| / dt
-//    near the fastest forward rate.
+//  - Impact: the ball contact and the ringing of the head after it make jumps in the head's
+//    specific force. Near the fastest forward rate, the impact sample is the earliest whose
+//    jerk |f_k - f_{k-1}| / dt reaches a fraction of the largest jerk there, looking back
+//    at most a short time before the largest. On the simulator it lands within 1.7 samples
+//    of the contact (about 95 % within one sample; tests/core/test_phase_segmentation.cpp): the
+//    3 ms contact lies inside one sample, and the ring can cancel part of its jump there.
 //
 // Samples are taken as interval means (MTw, METHOD section 11): sample k stands for
 // [t_k - dt/2, t_k + dt/2].

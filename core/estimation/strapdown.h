@@ -52,10 +52,10 @@ struct NavigationSolution {
 /// is zero, the start sample is past the last, the period is not positive and finite, or
 /// the specific force holds a non-finite value.
 template <typename T>
-NavigationSolution<T> integrateStrapdown(
-    const std::vector<Eigen::Quaternion<T>>& sensorToNav, const Eigen::MatrixX3d& specificForce_m_s2,
-    const typename Eigen::Quaternion<T>::Vector3& accBias_m_s2, double samplePeriod_s,
-    std::size_t startSample = 0);
+NavigationSolution<T> integrateStrapdown(const std::vector<Eigen::Quaternion<T>>& sensorToNav,
+                                         const Eigen::MatrixX3d& specificForce_m_s2,
+                                         const typename Eigen::Quaternion<T>::Vector3& accBias_m_s2,
+                                         double samplePeriod_s, std::size_t startSample = 0);
 
 /// The same over a recording's accelerometer, as a Trajectory in the navigation frame
 /// (time_s of the recording, the orientations given, position and velocity; all valid).
@@ -76,21 +76,21 @@ Trajectory strapdownTrajectory(const ImuRecording& imu,
 /// R_head), the least-squares rotation about z, which is exact when the tilts agree and
 /// splits a tilt disagreement evenly otherwise. Apply it as Rz * q_head to every head
 /// orientation. Throws std::invalid_argument when no heading is defined (the tilts differ
-/// by a half turn).
+/// by a half turn). T is deduced from the orientations; R_12 converts to it.
 template <typename T>
-Eigen::Quaternion<T> headHeadingCorrection(const Eigen::Quaternion<T>& shaftToNav,
-                                           const Eigen::Quaternion<T>& headToHeadNav,
-                                           const Eigen::Matrix<T, 3, 3>& headToShaft);
+Eigen::Quaternion<T> headHeadingCorrection(
+    const Eigen::Quaternion<T>& shaftToNav, const Eigen::Quaternion<T>& headToHeadNav,
+    const typename Eigen::Quaternion<T>::Matrix3& headToShaft);
 
 // ---------------------------------------------------------------------------------------
 // Implementation
 // ---------------------------------------------------------------------------------------
 
 template <typename T>
-NavigationSolution<T> integrateStrapdown(
-    const std::vector<Eigen::Quaternion<T>>& sensorToNav, const Eigen::MatrixX3d& specificForce_m_s2,
-    const typename Eigen::Quaternion<T>::Vector3& accBias_m_s2, double samplePeriod_s,
-    std::size_t startSample) {
+NavigationSolution<T> integrateStrapdown(const std::vector<Eigen::Quaternion<T>>& sensorToNav,
+                                         const Eigen::MatrixX3d& specificForce_m_s2,
+                                         const typename Eigen::Quaternion<T>::Vector3& accBias_m_s2,
+                                         double samplePeriod_s, std::size_t startSample) {
   const std::size_t count = sensorToNav.size();
   if (count == 0 || static_cast<std::size_t>(specificForce_m_s2.rows()) != count) {
     throw std::invalid_argument("strapdown: " + std::to_string(count) + " orientations for " +
@@ -139,16 +139,16 @@ NavigationSolution<T> integrateStrapdown(
 }
 
 template <typename T>
-Eigen::Quaternion<T> headHeadingCorrection(const Eigen::Quaternion<T>& shaftToNav,
-                                           const Eigen::Quaternion<T>& headToHeadNav,
-                                           const Eigen::Matrix<T, 3, 3>& headToShaft) {
+Eigen::Quaternion<T> headHeadingCorrection(
+    const Eigen::Quaternion<T>& shaftToNav, const Eigen::Quaternion<T>& headToHeadNav,
+    const typename Eigen::Quaternion<T>::Matrix3& headToShaft) {
   using std::atan2;
   using std::cos;
   using std::sin;
   // trace(Rz(psi) M) with M = R_head (R_shaft R_12)^T is
   // cos(psi) (M00 + M11) + sin(psi) (M01 - M10) + M22: largest at psi = atan2(sine, cosine).
-  const Eigen::Matrix<T, 3, 3> m = headToHeadNav.toRotationMatrix() *
-                                   (shaftToNav.toRotationMatrix() * headToShaft).transpose();
+  const Eigen::Matrix<T, 3, 3> m =
+      headToHeadNav.toRotationMatrix() * (shaftToNav.toRotationMatrix() * headToShaft).transpose();
   const T cosine = m(0, 0) + m(1, 1);
   const T sine = m(0, 1) - m(1, 0);
   if (!(cosine * cosine + sine * sine > T(1e-12))) {

@@ -15,8 +15,8 @@ constexpr double kMinMeanHeadingWeight = 0.5;
 
 void checkShape(const Trajectory& trajectory, const char* what) {
   const auto rows = static_cast<Eigen::Index>(trajectory.size());
-  if (trajectory.orientation.size() != trajectory.size() ||
-      trajectory.position_m.rows() != rows || trajectory.velocity_m_s.rows() != rows ||
+  if (trajectory.orientation.size() != trajectory.size() || trajectory.position_m.rows() != rows ||
+      trajectory.velocity_m_s.rows() != rows ||
       !(trajectory.valid.empty() || trajectory.valid.size() == trajectory.size()))
     throw std::invalid_argument(std::string("frame alignment: the ") + what +
                                 "'s containers disagree in size");
@@ -47,12 +47,14 @@ Eigen::Vector2d headingVector(const Eigen::Quaterniond& estimate,
   return {labFromNav(0, 0) + labFromNav(1, 1), labFromNav(1, 0) - labFromNav(0, 1)};
 }
 
-double wrapAngle(double angle_rad) { return std::remainder(angle_rad, 2.0 * kPi); }
+double wrapAngle(double angle_rad) {
+  return std::remainder(angle_rad, 2.0 * kPi);
+}
 
 // Calls visit(sensor, k) for every usable sample of the window.
 template <typename Visit>
-void forEachWindowSample(const std::vector<SensorTrajectories>& sensors,
-                         const StaticWindow& window, const Visit& visit) {
+void forEachWindowSample(const std::vector<SensorTrajectories>& sensors, const StaticWindow& window,
+                         const Visit& visit) {
   for (const SensorTrajectories& sensor : sensors) {
     for (std::size_t k = 0; k < sensor.estimate.size(); ++k) {
       const double t_s = sensor.estimate.time_s[k];
@@ -115,9 +117,9 @@ FrameAlignment alignFrames(const std::vector<SensorTrajectories>& sensors,
     const double headingError_rad =
         wrapAngle(std::atan2(heading.y(), heading.x()) - alignment.yaw_rad);
     headingSquares += headingError_rad * headingError_rad;
-    positionSquares += (positionAt(sensor.reference, k) -
-                        alignment.labFromNav * positionAt(sensor.estimate, k))
-                           .squaredNorm();
+    positionSquares +=
+        (positionAt(sensor.reference, k) - alignment.labFromNav * positionAt(sensor.estimate, k))
+            .squaredNorm();
   });
   alignment.headingResidualRms_rad = std::sqrt(headingSquares / count);
   alignment.positionResidualRms_m = std::sqrt(positionSquares / count);

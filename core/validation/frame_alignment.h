@@ -59,7 +59,8 @@ struct FrameAlignment {
   /// x_lab = labFromNav * x_nav: a rotation about z by yaw_rad, then a translation (m).
   /// Identity when the alignment failed.
   Eigen::Isometry3d labFromNav = Eigen::Isometry3d::Identity();
-  double yaw_rad = std::numeric_limits<double>::quiet_NaN();  ///< in (-pi, pi]
+  /// The rotation of labFromNav about z, in (-pi, pi]; NaN when the alignment failed.
+  double yaw_rad = std::numeric_limits<double>::quiet_NaN();
   std::size_t samplesUsed = 0;  ///< over all sensors
   /// Over the used samples, after alignment: RMS of each sample's own yaw minus yaw_rad
   /// (rad) and RMS of |p_ref - labFromNav p_est| (m). Large values mean the window was not
@@ -71,10 +72,11 @@ struct FrameAlignment {
 };
 
 /// The yaw and translation mapping the estimates' navigation frame onto the lab, from the
-/// samples of every sensor in `window` (both sensors jointly share one navigation frame).
-/// The poses of samples outside the window are never read (times must increase). Throws std::invalid_argument when `sensors` is
-/// empty, a trajectory's containers disagree in size, or an estimate and its reference are not
-/// on a common time base (different sizes, or times more than 1 us apart).
+/// samples of every sensor in `window` (both sensors jointly share one navigation frame). The
+/// poses of samples outside the window are never read (times must increase). Throws
+/// std::invalid_argument when `sensors` is empty, a trajectory's containers disagree in size,
+/// or an estimate and its reference are not on a common time base (different sizes, or times
+/// more than 1 us apart).
 FrameAlignment alignFrames(const std::vector<SensorTrajectories>& sensors,
                            const StaticWindow& window);
 

@@ -127,8 +127,8 @@ Trajectory resampleOntoImuClock(const Trajectory& reference, const std::vector<d
     const auto upper = std::upper_bound(time_s.begin(), time_s.end(), t_s);
     const auto atOrBefore = static_cast<std::size_t>(upper - time_s.begin()) - 1;
     const std::size_t atOrAfter = time_s[atOrBefore] == t_s ? atOrBefore : atOrBefore + 1;
-    Support support;
     if (!validAtOrBefore[atOrBefore] || !validAtOrAfter[atOrAfter]) continue;
+    Support support;
     support.a = *validAtOrBefore[atOrBefore];
     support.b = *validAtOrAfter[atOrAfter];
     if (!closeEnough(support.a, support.b)) continue;

@@ -79,7 +79,10 @@ class CorrelationFunction {
  public:
   CorrelationFunction(const CubicInterpolant& imuSpeed, const std::vector<double>& spSpeed_rad_s,
                       double spRate_hz, std::size_t minPairs)
-      : imuSpeed_(imuSpeed), spSpeed_rad_s_(spSpeed_rad_s), spRate_hz_(spRate_hz), minPairs_(minPairs) {}
+      : imuSpeed_(imuSpeed),
+        spSpeed_rad_s_(spSpeed_rad_s),
+        spRate_hz_(spRate_hz),
+        minPairs_(minPairs) {}
 
   Score at(double offset_s) const {
     pairs_.clear();
@@ -213,8 +216,9 @@ TimeSyncResult findTimeOffset(const std::vector<double>& imuSpeed_rad_s, double 
   if (imuSpeed_rad_s.size() < 2 || sp.count < kFewestPairs)
     return failure(TimeSyncStatus::TooLittleOverlap, "a recording has too few samples");
   if (imu.std < settings.minSpeedStd_rad_s || sp.std < settings.minSpeedStd_rad_s)
-    return failure(TimeSyncStatus::FlatSignal,
-                   format("flat signal: std of |w| %.3g rad/s (IMU), %.3g rad/s (SP)", imu.std, sp.std));
+    return failure(
+        TimeSyncStatus::FlatSignal,
+        format("flat signal: std of |w| %.3g rad/s (IMU), %.3g rad/s (SP)", imu.std, sp.std));
 
   const double imuDuration_s = static_cast<double>(imuSpeed_rad_s.size() - 1) / imuRate_hz;
   const double spDuration_s = static_cast<double>(sp.count) / spRate_hz;
@@ -230,10 +234,9 @@ TimeSyncResult findTimeOffset(const std::vector<double>& imuSpeed_rad_s, double 
   // a second), so the grid cannot step over the peak.
   const double step_s = 1.0 / imuRate_hz;
   // The tolerance keeps a range end that is a whole number of steps on the grid.
-  const auto gridCount =
-      static_cast<std::size_t>(
-          std::floor((settings.maxOffset_s - settings.minOffset_s) / step_s + 1e-9)) +
-      1;
+  const auto gridCount = static_cast<std::size_t>(std::floor(
+                             (settings.maxOffset_s - settings.minOffset_s) / step_s + 1e-9)) +
+                         1;
   const auto gridOffset = [&settings, step_s](std::size_t i) {
     return settings.minOffset_s + static_cast<double>(i) * step_s;
   };
@@ -254,7 +257,8 @@ TimeSyncResult findTimeOffset(const std::vector<double>& imuSpeed_rad_s, double 
   };
   std::ptrdiff_t best = -1;
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(gridCount); ++i)
-    if (grid[static_cast<std::size_t>(i)].evaluated() && (best < 0 || gridValue(i) > gridValue(best)))
+    if (grid[static_cast<std::size_t>(i)].evaluated() &&
+        (best < 0 || gridValue(i) > gridValue(best)))
       best = i;
   if (best < 0)
     return failure(TimeSyncStatus::FlatSignal,
@@ -296,8 +300,8 @@ TimeSyncResult findTimeOffset(const std::vector<double>& imuSpeed_rad_s, double 
   // counts, as the correlation may rise beyond it).
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(gridCount); ++i) {
     const double value = gridValue(i);
-    const bool separated = std::abs(static_cast<double>(i - best)) * step_s >=
-                           settings.minPeakSeparation_s;
+    const bool separated =
+        std::abs(static_cast<double>(i - best)) * step_s >= settings.minPeakSeparation_s;
     const bool localMaximum =
         std::isfinite(value) && value > gridValue(i - 1) && value >= gridValue(i + 1);
     if (separated && localMaximum &&
@@ -305,7 +309,8 @@ TimeSyncResult findTimeOffset(const std::vector<double>& imuSpeed_rad_s, double 
       result.secondPeakCorrelation = value;
   }
 
-  const bool ambiguous = result.secondPeakCorrelation > result.peakCorrelation - settings.minPeakMargin;
+  const bool ambiguous =
+      result.secondPeakCorrelation > result.peakCorrelation - settings.minPeakMargin;
   result.status = ambiguous ? TimeSyncStatus::Ambiguous : TimeSyncStatus::Ok;
   result.message = format("offset %.5f s, correlation %.4f, second peak %.4f", result.offset_s,
                           result.peakCorrelation, result.secondPeakCorrelation);

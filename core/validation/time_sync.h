@@ -16,6 +16,14 @@
 // lowers the correlation off the sample grid and snaps the peak to whole samples (METHOD.md
 // section 11).
 //
+// Noise. The SP speed is differentiated orientation noise plus the motion, and the norm folds
+// that noise into the stroke's frequencies, where no later filter can take it out: give this a
+// speed from low-noise orientations. On simulated putts (tests/core/test_time_sync.cpp),
+// neighbouring-frame differences of orientations with 0.01 deg noise per axis keep the offset
+// within 1.7 ms (100 and 200 Hz SP); 0.02 deg costs up to 3 ms; 0.3 deg (a 4-marker plate fit)
+// loses the stroke altogether. Differencing over a wider baseline, or filtering the
+// orientations first, is the remedy.
+//
 // Pure functions, safe on any thread.
 
 #include <Eigen/Core>
@@ -38,8 +46,8 @@ struct TimeSyncSettings {
   /// period). A small overlap can correlate well by chance. Defaults 1 s and 0.5.
   double minOverlap_s = 1.0;
   double minOverlapFraction = 0.5;
-  /// A signal whose standard deviation (over its finite samples, or over the overlap) is
-  /// below this has nothing to correlate: FlatSignal. Default 0.01 rad/s; a stroke gives
+  /// A signal whose standard deviation over its finite samples is below this has nothing to
+  /// correlate: FlatSignal. Default 0.01 rad/s; a stroke gives
   /// about 0.5 rad/s, gyro noise and hand tremor at rest about 0.002 rad/s.
   double minSpeedStd_rad_s = 0.01;
   /// Another local maximum of the grid correlation at least minPeakSeparation_s from the best
@@ -51,8 +59,8 @@ struct TimeSyncSettings {
 
 enum class TimeSyncStatus {
   Ok,
-  /// Either signal (or the IMU signal over every overlap) varies less than
-  /// minSpeedStd_rad_s.
+  /// Either signal varies less than minSpeedStd_rad_s, or one side is constant over every
+  /// overlap.
   FlatSignal,
   /// No offset in the search range overlaps the recordings enough (or a recording is too
   /// short).

@@ -68,8 +68,7 @@ TEST(FrameAlignment, RecoversAKnownYawAndTranslationExactly) {
     const Trajectory reference = truthTrajectory(trial, 0);
     const Trajectory estimate = toLabFrame(reference, labFromNav.inverse());
 
-    const FrameAlignment alignment =
-        alignFrames(estimate, reference, firstStaticWindow(trial));
+    const FrameAlignment alignment = alignFrames(estimate, reference, firstStaticWindow(trial));
     ASSERT_TRUE(alignment.ok()) << toString(alignment.status);
     EXPECT_NEAR(alignment.yaw_rad, yaw_rad, 1e-9);
     EXPECT_LT((alignment.labFromNav.matrix() - labFromNav.matrix()).cwiseAbs().maxCoeff(), 1e-9);
@@ -103,8 +102,8 @@ TEST(FrameAlignment, ATiltErrorOfTheEstimateDoesNotBiasTheYaw) {
   const Trajectory reference = truthTrajectory(trial, 1);
   const Eigen::Isometry3d labFromNav = yawAndShift(0.4, {0.1, 0.2, 0.0});
   Trajectory estimate = toLabFrame(reference, labFromNav.inverse());
-  const Eigen::Quaterniond tilt(Eigen::AngleAxisd(3.0 * kPi / 180.0,
-                                                  Eigen::Vector3d(1.0, 2.0, 0.0).normalized()));
+  const Eigen::Quaterniond tilt(
+      Eigen::AngleAxisd(3.0 * kPi / 180.0, Eigen::Vector3d(1.0, 2.0, 0.0).normalized()));
   for (Eigen::Quaterniond& orientation : estimate.orientation) orientation = tilt * orientation;
 
   const FrameAlignment alignment = alignFrames(estimate, reference, firstStaticWindow(trial));
@@ -142,8 +141,7 @@ TEST(FrameAlignment, TheStrokeDoesNotInfluenceTheAlignment) {
   }
   ASSERT_GT(corrupted, 400u);
 
-  const FrameAlignment clean =
-      alignFrames({{shaftEstimate, shaft}, {headEstimate, head}}, window);
+  const FrameAlignment clean = alignFrames({{shaftEstimate, shaft}, {headEstimate, head}}, window);
   const FrameAlignment corruptedAlignment =
       alignFrames({{shaftCorrupted, shaft}, {headCorrupted, head}}, window);
   ASSERT_TRUE(clean.ok());
@@ -154,10 +152,10 @@ TEST(FrameAlignment, TheStrokeDoesNotInfluenceTheAlignment) {
   EXPECT_EQ(corruptedAlignment.positionResidualRms_m, clean.positionResidualRms_m);
   // The same window over the whole trial would not be: the corruption is large enough to see.
   const StaticWindow wholeTrial{0.0, trial.truth.time_s.back()};
-  EXPECT_GT(std::abs(alignFrames({{shaftCorrupted, shaft}, {headCorrupted, head}}, wholeTrial)
-                         .yaw_rad -
-                     clean.yaw_rad),
-            0.01);
+  EXPECT_GT(
+      std::abs(alignFrames({{shaftCorrupted, shaft}, {headCorrupted, head}}, wholeTrial).yaw_rad -
+               clean.yaw_rad),
+      0.01);
 }
 
 TEST(FrameAlignment, InvalidReferenceSamplesAreSkipped) {
@@ -175,10 +173,9 @@ TEST(FrameAlignment, InvalidReferenceSamplesAreSkipped) {
   const FrameAlignment alignment = alignFrames(estimate, reference, firstStaticWindow(trial));
   ASSERT_TRUE(alignment.ok());
   EXPECT_LT((alignment.labFromNav.matrix() - labFromNav.matrix()).cwiseAbs().maxCoeff(), 1e-9);
-  EXPECT_EQ(alignment.samplesUsed,
-            alignFrames(estimate, truthTrajectory(trial, 0), firstStaticWindow(trial))
-                    .samplesUsed -
-                40);
+  EXPECT_EQ(
+      alignment.samplesUsed,
+      alignFrames(estimate, truthTrajectory(trial, 0), firstStaticWindow(trial)).samplesUsed - 40);
 }
 
 TEST(FrameAlignment, FailuresAreAStatus) {

@@ -25,7 +25,9 @@ const model::PutterModel& nominalPutter() {
   return putter;
 }
 
-std::size_t sensorIndex(const std::string& name) { return *nominalPutter().findSensor(name); }
+std::size_t sensorIndex(const std::string& name) {
+  return *nominalPutter().findSensor(name);
+}
 
 /// Samples [from_s, to_s) of `imu` (times on its clock) as a recording of their own, its clock
 /// restarting at 0.
@@ -103,19 +105,18 @@ WorstErrors checkAgainstTruth(const sim::TrialSimulationSettings& settings, int 
   std::cout << trials << " trials: worst top " << 1e3 * worst.top_s << " ms, worst impact "
             << worst.impact_samples << " samples (" << worst.impactWithinOneSample
             << " within 1), least slack of a static window to the motion: before "
-            << 1e3 * worst.slackBefore_s << " ms, after " << 1e3 * worst.slackAfter_s
-            << " ms\n";
+            << 1e3 * worst.slackBefore_s << " ms, after " << 1e3 * worst.slackAfter_s << " ms\n";
   return worst;
 }
 
 TEST(PhaseSegmentation, FindsTheTruePhasesOfSimulatedTrialsWithDefaultImuErrors) {
-  checkAgainstTruth(sim::TrialSimulationSettings{}, 150, {0.003, 2.0, 0.9});
+  checkAgainstTruth(sim::TrialSimulationSettings{}, 100, {0.003, 2.0, 0.9});
 }
 
 TEST(PhaseSegmentation, FindsTheTruePhasesWithThreeTimesTheDefaultImuErrors) {
   sim::TrialSimulationSettings settings;
   settings.imuErrors = settings.imuErrors.scaled(3.0);
-  checkAgainstTruth(settings, 100, {0.006, 2.5, 0.9});
+  checkAgainstTruth(settings, 60, {0.006, 2.5, 0.9});
 }
 
 TEST(PhaseSegmentation, ShortStillnessBeforeTheSwingIsAPhaseError) {

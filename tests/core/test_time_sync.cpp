@@ -13,6 +13,7 @@
 
 #include "core/model/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
+#include "core/validation/marker_reference.h"
 #include "core/validation/time_sync.h"
 
 namespace puttkin::validation {
@@ -22,7 +23,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 // Orientation noise of the marker reference, per axis and frame, white from frame to frame:
 // 0.01 deg, a fit over markers spread along the whole shaft (0.3 mm noise over about 0.5 m).
-// The speed is differentiated over neighbouring frames (as marker_reference.h does), which
+// The reference differentiates it over neighbouring frames (marker_reference.h), which
 // amplifies it: 0.02 deg already costs up to 3 ms, and a 4-marker plate fit (about 0.3 deg)
 // buries a putt's 0.5-1.5 rad/s under about 0.4 rad/s of noise.
 constexpr double kReferenceOrientationNoise_rad = 0.01 * kDegToRad;
@@ -38,9 +39,9 @@ Eigen::Quaterniond exponential(const Eigen::Vector3d& rotation_rad) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(angle, rotation_rad / angle));
 }
 
-// The SP angular speed a marker reference would give for `sensor`: the truth orientation (IMU
-// clock) slerped at each marker frame's IMU time, disturbed by fit noise, central
-// differences of the frames around, and one occlusion of 0.1 s (NaN).
+// The SP angular speed the marker reference gives for `sensor`: the truth orientation (IMU
+// clock) slerped at each marker frame's IMU time, disturbed by fit noise, one occlusion of
+// 0.1 s, then the reference's own differentiation (angularSpeed_rad_s).
 std::vector<double> markerAngularSpeed(const sim::SimulatedTrial& trial, std::size_t sensor,
                                        std::uint64_t seed) {
   const std::vector<Eigen::Quaterniond>& truth = trial.truth.sensors[sensor].orientation;
@@ -50,24 +51,25 @@ std::vector<double> markerAngularSpeed(const sim::SimulatedTrial& trial, std::si
   std::mt19937_64 random(seed);
   std::normal_distribution<double> noise(0.0, kReferenceOrientationNoise_rad);
 
-  std::vector<Eigen::Quaterniond> orientation(frames);
+  Trajectory reference;
+  reference.position_m =
+      Eigen::MatrixX3d::Constant(static_cast<Eigen::Index>(frames), 3, std::nan(""));
+  reference.velocity_m_s = reference.position_m;
   for (std::size_t j = 0; j < frames; ++j) {
-    const double position =
-        (trial.truth.markerOffset_s + static_cast<double>(j) / spRate_hz) * imuRate_hz;
+    reference.time_s.push_back(static_cast<double>(j) / spRate_hz);
+    const double position = (trial.truth.markerOffset_s + reference.time_s[j]) * imuRate_hz;
     const auto k = std::min(static_cast<std::size_t>(position), truth.size() - 2);
     const Eigen::Quaterniond exact =
         truth[k].slerp(position - static_cast<double>(k), truth[k + 1]);
-    orientation[j] = exact * exponential({noise(random), noise(random), noise(random)});
+    reference.orientation.push_back(exact *
+                                    exponential({noise(random), noise(random), noise(random)}));
   }
-  std::vector<double> speed(frames, std::nan(""));
-  for (std::size_t j = 1; j + 1 < frames; ++j)
-    speed[j] = orientation[j - 1].angularDistance(orientation[j + 1]) * spRate_hz / 2.0;
-
+  reference.valid.assign(frames, true);
   const auto gapLength = static_cast<std::size_t>(0.1 * spRate_hz);
   const std::size_t gapStart =
       std::uniform_int_distribution<std::size_t>(0, frames - gapLength - 1)(random);
-  std::fill_n(speed.begin() + static_cast<std::ptrdiff_t>(gapStart), gapLength, std::nan(""));
-  return speed;
+  std::fill_n(reference.valid.begin() + static_cast<std::ptrdiff_t>(gapStart), gapLength, false);
+  return angularSpeed_rad_s(reference);
 }
 
 TEST(TimeSync, RecoversTheSimulatedOffsetWithinAQuarterImuSample) {
@@ -77,12 +79,12 @@ TEST(TimeSync, RecoversTheSimulatedOffsetWithinAQuarterImuSample) {
     settings.markers.rate_hz = spRate_hz;
     const double quarterSample_s = 0.25 / settings.imuRate_hz;
     for (std::size_t sensor = 0; sensor < 2; ++sensor) {
-      double maxError_s = 0.0, sumSquares_s2 = 0.0, minCorrelation = 1.0;
+      double maxError_s = 0.0, sumSquares_s2 = 0.0, minCorrelation = 1.0, maxStandardError_s = 0.0;
       int trials = 0;
       for (std::uint64_t seed = 1; seed <= 20; ++seed) {
         const sim::SimulatedTrial trial = sim::simulateTrial(putter, settings, seed);
-        SCOPED_TRACE(trial.truth.sensors[sensor].name + " seed " + std::to_string(seed) +
-                     " SP " + std::to_string(spRate_hz) + " Hz");
+        SCOPED_TRACE(trial.truth.sensors[sensor].name + " seed " + std::to_string(seed) + " SP " +
+                     std::to_string(spRate_hz) + " Hz");
         // The SP starts later and stops earlier: a real overlap, not a padded one.
         ASSERT_GT(trial.truth.markerOffset_s, 0.1);
         ASSERT_LT(trial.truth.markerOffset_s + trial.markers.duration_s(),
@@ -101,12 +103,14 @@ TEST(TimeSync, RecoversTheSimulatedOffsetWithinAQuarterImuSample) {
         maxError_s = std::max(maxError_s, std::abs(error_s));
         sumSquares_s2 += error_s * error_s;
         minCorrelation = std::min(minCorrelation, sync.peakCorrelation);
+        maxStandardError_s = std::max(maxStandardError_s, sync.offsetStandardError_s);
         ++trials;
       }
-      std::printf("[ sync     ] %s IMU, SP %.0f Hz, %d trials: max |error| %.3f ms, RMS %.3f ms, "
-                  "min correlation %.4f\n",
-                  sensor == 0 ? "shaft" : "head", spRate_hz, trials, 1e3 * maxError_s,
-                  1e3 * std::sqrt(sumSquares_s2 / trials), minCorrelation);
+      std::printf(
+          "[ sync     ] %s IMU, SP %.0f Hz, %d trials: max |error| %.3f ms, RMS %.3f ms, "
+          "min correlation %.4f, max standard error %.3f ms\n",
+          sensor == 0 ? "shaft" : "head", spRate_hz, trials, 1e3 * maxError_s,
+          1e3 * std::sqrt(sumSquares_s2 / trials), minCorrelation, 1e3 * maxStandardError_s);
     }
   }
 }
@@ -157,10 +161,9 @@ TEST(TimeSync, TheSignConventionIsTspEqualsTimuMinusOffset) {
 TEST(TimeSync, FlatInputFails) {
   const std::vector<double> moving = sampled(100.0, 6.0, 0.0);
   const std::vector<double> still(400, 0.02);
-  for (const TimeSyncResult& sync : {findTimeOffset(still, 100.0, still, 100.0),
-                                     findTimeOffset(moving, 100.0, still, 100.0),
-                                     findTimeOffset(std::vector<double>(600, 0.0), 100.0,
-                                                    sampled(100.0, 4.0, 0.5), 100.0)}) {
+  for (const TimeSyncResult& sync :
+       {findTimeOffset(still, 100.0, still, 100.0), findTimeOffset(moving, 100.0, still, 100.0),
+        findTimeOffset(std::vector<double>(600, 0.0), 100.0, sampled(100.0, 4.0, 0.5), 100.0)}) {
     EXPECT_EQ(sync.status, TimeSyncStatus::FlatSignal) << sync.message;
     EXPECT_FALSE(sync.ok());
     EXPECT_TRUE(std::isnan(sync.offset_s));
