@@ -6,7 +6,36 @@
 #include <filesystem>
 #include <string>
 
+#include "core/data/provenance.h"
+#include "core/io/read_error.h"
+
 namespace puttkin::test {
+
+/// The ReadError `action` throws (fails the test when it throws none).
+template <typename Action>
+io::ReadError readErrorOf(Action action) {
+  try {
+    action();
+  } catch (const io::ReadError& error) {
+    return error;
+  }
+  ADD_FAILURE() << "no ReadError thrown";
+  return io::ReadError::atLine("", 0, "none");
+}
+
+/// Whether any of the reader's warnings contains `text`.
+inline bool hasWarningContaining(const Provenance& provenance, const std::string& text) {
+  for (const ReadWarning& warning : provenance.warnings) {
+    if (warning.message.find(text) != std::string::npos) return true;
+  }
+  return false;
+}
+
+/// The same for a recording (anything with a `provenance`).
+template <typename Recording>
+bool hasWarningContaining(const Recording& recording, const std::string& text) {
+  return hasWarningContaining(recording.provenance, text);
+}
 
 /// Absolute path of a file under ../shared/data/external (set by CMake).
 inline std::filesystem::path externalData(const std::string& relative) {

@@ -22,14 +22,9 @@
 namespace puttkin::io {
 namespace {
 
-using c3d::Processor;
+using test::hasWarningContaining;
 
-bool hasWarningContaining(const MarkerRecording& recording, const std::string& text) {
-  for (const ReadWarning& warning : recording.provenance.warnings) {
-    if (warning.message.find(text) != std::string::npos) return true;
-  }
-  return false;
-}
+using c3d::Processor;
 
 // ---------------------------------------------------------------------------------------
 // A C3D file built byte by byte, independent of writeC3d, for any processor and storage.

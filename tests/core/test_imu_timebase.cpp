@@ -11,9 +11,13 @@
 
 #include "core/io/read_error.h"
 #include "core/io/text.h"
+#include "tests/test_support.h"
 
 namespace puttkin::io {
 namespace {
+
+using test::readErrorOf;
+using test::hasWarningContaining;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -21,25 +25,6 @@ std::vector<std::size_t> linesFrom(std::size_t first, std::size_t count) {
   std::vector<std::size_t> lines(count);
   for (std::size_t i = 0; i < count; ++i) lines[i] = first + i;
   return lines;
-}
-
-/// The ReadError `action` throws (fails the test when it throws none).
-template <typename Action>
-ReadError readErrorOf(Action action) {
-  try {
-    action();
-  } catch (const ReadError& error) {
-    return error;
-  }
-  ADD_FAILURE() << "no ReadError thrown";
-  return ReadError::atLine("", 0, "none");
-}
-
-bool hasWarningContaining(const Provenance& provenance, const std::string& text) {
-  for (const ReadWarning& warning : provenance.warnings) {
-    if (warning.message.find(text) != std::string::npos) return true;
-  }
-  return false;
 }
 
 /// A recording of `count` rows read (acc = row index on x), ready for applySensorClock.

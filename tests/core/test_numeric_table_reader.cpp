@@ -15,18 +15,9 @@
 namespace puttkin::io {
 namespace {
 
-constexpr double kG = 9.80665;
+using test::readErrorOf;
 
-template <typename Action>
-ReadError readErrorOf(Action action) {
-  try {
-    action();
-  } catch (const ReadError& error) {
-    return error;
-  }
-  ADD_FAILURE() << "no ReadError thrown";
-  return ReadError::atLine("", 0, "none");
-}
+constexpr double kG = 9.80665;
 
 TEST(NumericTableReader, HeaderlessSevenColumnsWhitespaceSeparated) {
   const ImuRecording r = readNumericImuTable(

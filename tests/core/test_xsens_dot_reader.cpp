@@ -9,9 +9,13 @@
 #include "core/io/imu_readers.h"
 #include "core/io/imu_timebase.h"
 #include "core/io/read_error.h"
+#include "tests/test_support.h"
 
 namespace puttkin::io {
 namespace {
+
+using test::readErrorOf;
+using test::hasWarningContaining;
 
 const char* const kPreamble =
     "sep=,\n"
@@ -37,24 +41,6 @@ std::string inertialRows(std::size_t count, std::uint32_t firstTick = 2974023062
 
 const char* const kInertialHeader =
     "PacketCounter,SampleTimeFine,Euler_X,Euler_Y,Euler_Z,Acc_X,Acc_Y,Acc_Z,Gyr_X,Gyr_Y,Gyr_Z\n";
-
-template <typename Action>
-ReadError readErrorOf(Action action) {
-  try {
-    action();
-  } catch (const ReadError& error) {
-    return error;
-  }
-  ADD_FAILURE() << "no ReadError thrown";
-  return ReadError::atLine("", 0, "none");
-}
-
-bool hasWarningContaining(const ImuRecording& recording, const std::string& text) {
-  for (const ReadWarning& warning : recording.provenance.warnings) {
-    if (warning.message.find(text) != std::string::npos) return true;
-  }
-  return false;
-}
 
 TEST(XsensDotReader, InertialExportInSiUnitsWithRateFromMicroseconds) {
   const ImuRecording r =

@@ -16,6 +16,9 @@
 namespace puttkin::io {
 namespace {
 
+using test::readErrorOf;
+using test::hasWarningContaining;
+
 const char* const kOldHeader =
     "// Start Time: Unknown\n"
     "// Update Rate: 100.0Hz\n"
@@ -63,24 +66,6 @@ std::vector<std::vector<std::string>> restRows(std::size_t count, std::uint32_t 
                     "0.002", "-0.003"});
   }
   return rows;
-}
-
-template <typename Action>
-ReadError readErrorOf(Action action) {
-  try {
-    action();
-  } catch (const ReadError& error) {
-    return error;
-  }
-  ADD_FAILURE() << "no ReadError thrown";
-  return ReadError::atLine("", 0, "none");
-}
-
-bool hasWarningContaining(const ImuRecording& recording, const std::string& text) {
-  for (const ReadWarning& warning : recording.provenance.warnings) {
-    if (warning.message.find(text) != std::string::npos) return true;
-  }
-  return false;
 }
 
 ImuReadOptions withRate(double rate_hz) {
