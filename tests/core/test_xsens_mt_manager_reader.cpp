@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -480,7 +481,14 @@ INSTANTIATE_TEST_SUITE_P(
                       RealFile{"MT2022_ACC_GYRO_ROT_ALL_TAB_NAN_00B42D4B.txt", 5, 0.0},
                       RealFile{"MT2022_ACC_GYRO_ROT_MAT_COMMA_00B42D4B.txt", 5, 0.0},
                       RealFile{"MT2022_ACC_GYRO_ROT_MAT_SEMICOLON_00B42D4B.txt", 5, 0.0},
-                      RealFile{"MT2022_ACC_GYRO_ROT_MAT_SPACE_00B42D4B.txt", 5, 0.0}));
+                      RealFile{"MT2022_ACC_GYRO_ROT_MAT_SPACE_00B42D4B.txt", 5, 0.0}),
+    // Test names from the file names, so a failure says which export broke.
+    [](const ::testing::TestParamInfo<RealFile>& info) {
+      std::string name = info.param.name;
+      name = name.substr(0, name.rfind('.'));
+      for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+      return name;
+    });
 
 TEST(XsensMtManagerRealFiles, DelimitersGiveTheSameDataAndMatrixMatchesQuaternion) {
   PUTTKIN_REQUIRE_EXTERNAL(
