@@ -87,11 +87,12 @@ IntegrationError integrateAgainstTruth(const ImuRecording& imu, const SensorTrut
 
 // At 200 Hz the reference integrator lands on the truth within the brief's 1 mm and 0.05 deg.
 // At the MTw's default 100 Hz the 3-ms ball contact falls inside one 10-ms interval and no
-// integrator can place it within it: there the bound is 1.5 mm.
+// integrator can place it within it: there one head trial of five reaches 1.01 mm, so the
+// bound is 1.1 mm.
 TEST(StrokeSimulator, PerfectOutputsIntegrateBackToTheTruth) {
   const model::PutterModel putter = nominalPutter();
   for (const auto& [rate_hz, positionBound_m] :
-       {std::pair{200.0, 1e-3}, std::pair{100.0, 1.5e-3}}) {
+       {std::pair{200.0, 1e-3}, std::pair{100.0, 1.1e-3}}) {
     TrialSimulationSettings settings = perfectSettings();
     settings.imuRate_hz = rate_hz;
     for (std::uint64_t seed : {1u, 2u, 3u, 4u, 5u}) {
