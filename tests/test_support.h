@@ -11,6 +11,11 @@
 
 namespace puttkin::test {
 
+/// The bundled nominal putter model (resources/models/blade_putter.json, set by CMake).
+inline std::filesystem::path bundledPutterModelFile() {
+  return std::filesystem::path(PUTTKIN_RESOURCES_DIR) / "models" / "blade_putter.json";
+}
+
 /// The ReadError `action` throws (fails the test when it throws none).
 template <typename Action>
 io::ReadError readErrorOf(Action action) {

@@ -53,12 +53,6 @@ std::string joined(const std::vector<std::string>& names) {
   return text;
 }
 
-/// The name after the last ':' ("Putter:heel" -> "heel").
-std::string withoutSubject(const std::string& captureName) {
-  const std::size_t colon = captureName.rfind(':');
-  return colon == std::string::npos ? captureName : captureName.substr(colon + 1);
-}
-
 /// Mean position and stillness of every model marker visible in the window; notes the rest.
 std::vector<MeasuredMarker> measureMarkers(const PutterModel& model, const MarkerRecording& capture,
                                            std::size_t firstFrame, std::size_t frameCount,
@@ -66,7 +60,7 @@ std::vector<MeasuredMarker> measureMarkers(const PutterModel& model, const Marke
   std::vector<std::optional<std::size_t>> captureIndexOfModel(model.markers.size());
   std::vector<std::string> ignored;
   for (std::size_t j = 0; j < capture.markerCount(); ++j) {
-    const auto modelIndex = model.findMarker(withoutSubject(capture.names[j]));
+    const auto modelIndex = model.findMarker(markerNameInModel(capture.names[j]));
     if (!modelIndex) {
       ignored.push_back(capture.names[j]);
       continue;

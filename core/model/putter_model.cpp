@@ -136,4 +136,9 @@ RelativePose relativeSensorPose(const PutterModel& model, const std::string& fro
   return relativeSensorPose(model, model.rowValues<double>(), *first, *second);
 }
 
+std::string markerNameInModel(const std::string& captureName) {
+  const std::size_t colon = captureName.rfind(':');
+  return colon == std::string::npos ? captureName : captureName.substr(colon + 1);
+}
+
 }  // namespace puttkin::model

@@ -130,6 +130,10 @@ struct PutterModel {
 /// Checks: at least one row; finite numbers; links in range; sensor and marker names non-empty,
 /// unique and without ':' (captures use it for the subject prefix); rotations orthonormal with
 /// determinant +1 (to 1e-9).
+/// The model marker name a capture uses for it: the part after the last ':' (Vicon labels
+/// carry a subject prefix, "Putter:heel" -> "heel"). Model marker names never hold ':'.
+std::string markerNameInModel(const std::string& captureName);
+
 std::optional<std::string> findProblem(const PutterModel& model);
 /// Throws std::invalid_argument with findProblem()'s text when the model is not valid.
 void requireValid(const PutterModel& model);

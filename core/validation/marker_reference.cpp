@@ -13,12 +13,6 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::size_t kMinFitMarkers = 3;
 
-/// The name after the last ':' ("Putter:heel" -> "heel").
-std::string withoutSubject(const std::string& recordingName) {
-  const std::size_t colon = recordingName.rfind(':');
-  return colon == std::string::npos ? recordingName : recordingName.substr(colon + 1);
-}
-
 /// The recording's column of every model marker (nothing when absent); notes what does not
 /// match.
 std::vector<std::optional<std::size_t>> matchMarkers(const model::PutterModel& model,
@@ -27,7 +21,7 @@ std::vector<std::optional<std::size_t>> matchMarkers(const model::PutterModel& m
   std::vector<std::optional<std::size_t>> recordingIndexOfModel(model.markers.size());
   std::string ignored;
   for (std::size_t j = 0; j < markers.markerCount(); ++j) {
-    const auto modelIndex = model.findMarker(withoutSubject(markers.names[j]));
+    const auto modelIndex = model.findMarker(model::markerNameInModel(markers.names[j]));
     if (!modelIndex) {
       ignored += (ignored.empty() ? "" : ", ") + markers.names[j];
       continue;

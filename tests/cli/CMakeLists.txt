@@ -4,6 +4,7 @@ target_include_directories(puttkin_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(puttkin_cli_tests PRIVATE
   PUTTKIN_CLI_PATH="$<TARGET_FILE:puttkin-cli>"
   PUTTKIN_SAMPLE_SESSION_DIR="${PUTTKIN_SAMPLE_SESSION_DIR}"
+  PUTTKIN_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources"
   PUTTKIN_EXTERNAL_DATA_DIR="${PUTTKIN_EXTERNAL_DATA_DIR}")
 target_link_libraries(puttkin_cli_tests PRIVATE puttkin_core nlohmann_json::nlohmann_json
                       GTest::gtest GTest::gtest_main)

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "core/model/putter_model_json.h"
+#include "tests/test_support.h"
 
 namespace puttkin::model {
 namespace {
@@ -18,8 +19,7 @@ constexpr std::size_t kFrames = 100;
 constexpr double kMarkerNoise_m = 0.0003;
 
 PutterModel bladePutter() {
-  return loadPutterModel(std::filesystem::path(PUTTKIN_RESOURCES_DIR) / "models/blade_putter.json")
-      .model;
+  return loadPutterModel(test::bundledPutterModelFile()).model;
 }
 
 /// The nominal model with every free length moved by up to 5 mm and every free angle by up

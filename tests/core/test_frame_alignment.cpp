@@ -11,6 +11,7 @@
 #include "core/model/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
 #include "core/validation/frame_alignment.h"
+#include "tests/test_support.h"
 
 namespace puttkin::validation {
 namespace {
@@ -18,8 +19,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 model::PutterModel nominalPutter() {
-  return model::loadPutterModel(std::string(PUTTKIN_RESOURCES_DIR) + "/models/blade_putter.json")
-      .model;
+  return model::loadPutterModel(test::bundledPutterModelFile()).model;
 }
 
 const sim::SimulatedTrial& simulatedTrial() {

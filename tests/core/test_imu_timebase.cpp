@@ -16,8 +16,8 @@
 namespace puttkin::io {
 namespace {
 
-using test::readErrorOf;
 using test::hasWarningContaining;
+using test::readErrorOf;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 

@@ -12,6 +12,7 @@
 #include "core/model/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
 #include "core/validation/marker_reference.h"
+#include "tests/test_support.h"
 
 namespace puttkin::validation {
 namespace {
@@ -20,8 +21,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kRadToDeg = 180.0 / M_PI;
 
 model::PutterModel nominalPutter() {
-  return model::loadPutterModel(std::string(PUTTKIN_RESOURCES_DIR) + "/models/blade_putter.json")
-      .model;
+  return model::loadPutterModel(test::bundledPutterModelFile()).model;
 }
 
 // Errors of a reference against the truth, over its valid frames.

@@ -14,14 +14,14 @@
 
 #include "core/model/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
+#include "tests/test_support.h"
 
 namespace puttkin::estimation {
 namespace {
 
 const model::PutterModel& nominalPutter() {
   static const model::PutterModel putter =
-      model::loadPutterModel(std::string(PUTTKIN_RESOURCES_DIR) + "/models/blade_putter.json")
-          .model;
+      model::loadPutterModel(test::bundledPutterModelFile()).model;
   return putter;
 }
 

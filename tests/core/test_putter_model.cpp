@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "core/model/putter_model_json.h"
+#include "tests/test_support.h"
 
 namespace puttkin::model {
 namespace {
@@ -15,8 +16,7 @@ constexpr double kPi = M_PI;
 constexpr double kRadiansPerDegree = kPi / 180.0;
 
 PutterModel bladePutter() {
-  return loadPutterModel(std::filesystem::path(PUTTKIN_RESOURCES_DIR) / "models/blade_putter.json")
-      .model;
+  return loadPutterModel(test::bundledPutterModelFile()).model;
 }
 
 DhRow row(double theta_rad, double d_m, double a_m, double alpha_rad, bool revolute) {

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/io/read_error.h"
+#include "tests/test_support.h"
 
 namespace puttkin::model {
 namespace {
@@ -16,7 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-const fs::path kBladePutterFile = fs::path(PUTTKIN_RESOURCES_DIR) / "models/blade_putter.json";
+const fs::path kBladePutterFile = test::bundledPutterModelFile();
 
 std::string contentOf(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

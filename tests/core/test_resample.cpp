@@ -13,6 +13,7 @@
 #include "core/validation/marker_reference.h"
 #include "core/validation/metrics.h"
 #include "core/validation/resample.h"
+#include "tests/test_support.h"
 
 namespace puttkin::validation {
 namespace {
@@ -198,9 +199,7 @@ TEST(Resample, AnEmptyReferenceGivesNoValidSample) {
 // The chain on a simulated trial with its random fractional offset and occlusions: the marker
 // reference, resampled with the truth's offset, lies on the IMU truth to the marker noise.
 TEST(Resample, SimulatedReferenceOnTheImuClockMatchesTheTruth) {
-  const model::PutterModel putter =
-      model::loadPutterModel(std::string(PUTTKIN_RESOURCES_DIR) + "/models/blade_putter.json")
-          .model;
+  const model::PutterModel putter = model::loadPutterModel(test::bundledPutterModelFile()).model;
   const sim::SimulatedTrial trial = sim::simulateTrial(putter, {}, 7);
   const MarkerReference reference = computeMarkerReference(putter, trial.markers);
   for (std::size_t s = 0; s < putter.sensors.size(); ++s) {

@@ -12,6 +12,7 @@
 #include "core/io/text.h"
 #include "core/model/putter_model_json.h"
 #include "core/sim/session_writer.h"
+#include "tests/test_support.h"
 
 namespace puttkin {
 namespace {
@@ -57,8 +58,7 @@ TEST(SessionFile, BadFilesNameTheKey) {
 TEST(SimulatedSession, EveryWrittenFileReadsBackThroughTheReaders) {
   const auto folder = std::filesystem::temp_directory_path() / "puttkin_session_test";
   std::filesystem::remove_all(folder);
-  const auto nominal =
-      model::loadPutterModel(std::string(PUTTKIN_RESOURCES_DIR) + "/models/blade_putter.json");
+  const auto nominal = model::loadPutterModel(test::bundledPutterModelFile());
   sim::SessionSimulationSettings settings;
   settings.trials = 2;
   settings.seed = 9;

@@ -14,6 +14,7 @@
 #include "core/model/calibration.h"
 #include "core/model/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
+#include "tests/test_support.h"
 
 namespace puttkin::sim {
 namespace {
@@ -21,8 +22,7 @@ namespace {
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 model::PutterModel nominalPutter() {
-  return model::loadPutterModel(std::string(PUTTKIN_RESOURCES_DIR) + "/models/blade_putter.json")
-      .model;
+  return model::loadPutterModel(test::bundledPutterModelFile()).model;
 }
 
 TrialSimulationSettings perfectSettings() {

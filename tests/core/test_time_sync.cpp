@@ -15,6 +15,7 @@
 #include "core/sim/stroke_simulator.h"
 #include "core/validation/marker_reference.h"
 #include "core/validation/time_sync.h"
+#include "tests/test_support.h"
 
 namespace puttkin::validation {
 namespace {
@@ -29,8 +30,7 @@ constexpr double kDegToRad = kPi / 180.0;
 constexpr double kReferenceOrientationNoise_rad = 0.01 * kDegToRad;
 
 model::PutterModel nominalPutter() {
-  return model::loadPutterModel(std::string(PUTTKIN_RESOURCES_DIR) + "/models/blade_putter.json")
-      .model;
+  return model::loadPutterModel(test::bundledPutterModelFile()).model;
 }
 
 Eigen::Quaterniond exponential(const Eigen::Vector3d& rotation_rad) {

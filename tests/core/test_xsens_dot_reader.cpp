@@ -14,8 +14,8 @@
 namespace puttkin::io {
 namespace {
 
-using test::readErrorOf;
 using test::hasWarningContaining;
+using test::readErrorOf;
 
 const char* const kPreamble =
     "sep=,\n"

@@ -17,8 +17,8 @@
 namespace puttkin::io {
 namespace {
 
-using test::readErrorOf;
 using test::hasWarningContaining;
+using test::readErrorOf;
 
 const char* const kOldHeader =
     "// Start Time: Unknown\n"
