@@ -1,16 +1,34 @@
 # puttkin_core: the Qt-free heart of Puttkin. Links only Eigen, Ceres, NLopt and json;
 # no Qt or VTK type may appear in its headers (docs/ARCHITECTURE.md).
 add_library(puttkin_core STATIC
+  analysis/session_table.cpp
+  analysis/session_table.h
+  analysis/trial_analysis.cpp
+  analysis/trial_analysis.h
+  analysis/trial_files.cpp
+  analysis/trial_files.h
   data/imu_recording.h
   data/marker_recording.h
   data/provenance.h
   data/recordings.cpp
   estimation/madgwick.cpp
   estimation/madgwick.h
+  common/run_control.h
   estimation/phase_segmentation.cpp
   estimation/phase_segmentation.h
+  estimation/pipeline.cpp
+  estimation/pipeline.h
+  estimation/pipeline_settings.cpp
+  estimation/pipeline_settings.h
+  estimation/sensor_pass.h
+  estimation/sqp_optimiser.cpp
+  estimation/sqp_optimiser.h
   estimation/strapdown.cpp
   estimation/strapdown.h
+  estimation/stroke_problem.cpp
+  estimation/stroke_problem.h
+  io/analysis_writer.cpp
+  io/analysis_writer.h
   io/atomic_file.cpp
   io/atomic_file.h
   io/c3d_format.h
@@ -34,6 +52,8 @@ add_library(puttkin_core STATIC
   io/read_error.h
   io/session_file.cpp
   io/session_file.h
+  io/settings_file.cpp
+  io/settings_file.h
   io/text.cpp
   io/text.h
   io/vicon_csv_reader.cpp
@@ -69,12 +89,14 @@ add_library(puttkin_core STATIC
   validation/rigid_fit.h
   validation/time_sync.cpp
   validation/time_sync.h
+  validation/trial_validation.cpp
+  validation/trial_validation.h
 )
 add_library(Puttkin::core ALIAS puttkin_core)
 target_include_directories(puttkin_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(puttkin_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE Ceres::ceres)
+  PRIVATE Ceres::ceres NLopt::nlopt)
 target_compile_definitions(puttkin_core PUBLIC PUTTKIN_VERSION="${PROJECT_VERSION}")
 set_target_properties(puttkin_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 puttkin_set_warnings(puttkin_core)

@@ -21,6 +21,7 @@ add_executable(puttkin_core_tests
   core/test_marker_reference.cpp
   core/test_numeric_table_reader.cpp
   core/test_phase_segmentation.cpp
+  core/test_pipelines.cpp
   core/test_putter_model.cpp
   core/test_putter_model_json.cpp
   core/test_real_marker_files.cpp
@@ -28,11 +29,13 @@ add_executable(puttkin_core_tests
   core/test_resample.cpp
   core/test_rigid_fit.cpp
   core/test_session_file.cpp
+  core/test_settings_file.cpp
   core/test_stroke_motion.cpp
   core/test_stroke_simulator.cpp
   core/test_strapdown.cpp
   core/test_text.cpp
   core/test_time_sync.cpp
+  core/test_trial_validation.cpp
   core/test_validation_metrics.cpp
   core/test_vicon_csv_reader.cpp
   core/test_vicon_csv_writer.cpp

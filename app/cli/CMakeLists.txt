@@ -1,4 +1,8 @@
 add_executable(puttkin-cli
+  analysis_options.cpp
+  analysis_options.h
+  analyze_command.cpp
+  batch_command.cpp
   commands.h
   inspect_command.cpp
   main.cpp

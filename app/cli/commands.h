@@ -9,6 +9,8 @@ namespace puttkin::cli {
 
 using Arguments = std::vector<std::string>;
 
+int runAnalyze(const Arguments& arguments);
+int runBatch(const Arguments& arguments);
 int runInspect(const Arguments& arguments);
 int runSimulate(const Arguments& arguments);
 

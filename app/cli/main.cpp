@@ -16,6 +16,10 @@ struct Command {
 
 const std::map<std::string, Command>& commands() {
   static const std::map<std::string, Command> table = {
+      {"analyze",
+       {puttkin::cli::runAnalyze, "estimate one trial's trajectories (and validate with markers)"}},
+      {"batch",
+       {puttkin::cli::runBatch, "analyze every trial of a session on all cores, with tables"}},
       {"inspect", {puttkin::cli::runInspect, "describe a recording file before importing it"}},
       {"simulate", {puttkin::cli::runSimulate, "write a simulated session of strokes with truth"}},
   };

@@ -23,12 +23,7 @@ Eigen::Quaterniond tiltFromStaticWindow(const Eigen::MatrixX3d& acc_m_s2, std::s
   if (mean_m_s2.isZero(0.0)) {
     throw std::invalid_argument("static window: the mean specific force is zero");
   }
-  // At rest f = R^T (0, 0, g); with R = Ry(pitch) Rx(roll) that is
-  // g (-sin pitch, sin roll cos pitch, cos roll cos pitch).
-  const double roll_rad = std::atan2(mean_m_s2.y(), mean_m_s2.z());
-  const double pitch_rad = std::atan2(-mean_m_s2.x(), std::hypot(mean_m_s2.y(), mean_m_s2.z()));
-  return Eigen::Quaterniond(Eigen::AngleAxisd(pitch_rad, Eigen::Vector3d::UnitY()) *
-                            Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitX()));
+  return tiltFromSpecificForce<double>(mean_m_s2);
 }
 
 }  // namespace puttkin::estimation

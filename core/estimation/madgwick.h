@@ -95,6 +95,25 @@ struct MadgwickState {
 Eigen::Quaterniond tiltFromStaticWindow(const Eigen::MatrixX3d& acc_m_s2, std::size_t firstSample,
                                         std::size_t sampleCount);
 
+/// The orientation with yaw 0 whose roll and pitch put the specific force `atRest_m_s2`
+/// (sensor frame, nonzero) along world +z: the core of tiltFromStaticWindow(), in T so that
+/// the optimiser can differentiate it with respect to an accelerometer bias subtracted from
+/// the mean. At rest f = R^T (0, 0, g); with R = Ry(pitch) Rx(roll) that is
+/// g (-sin pitch, sin roll cos pitch, cos roll cos pitch).
+template <typename T>
+Eigen::Quaternion<T> tiltFromSpecificForce(const Eigen::Matrix<T, 3, 1>& atRest_m_s2) {
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T halfRoll_rad = 0.5 * atan2(atRest_m_s2.y(), atRest_m_s2.z());
+  const T halfPitch_rad = 0.5 * atan2(-atRest_m_s2.x(), sqrt(atRest_m_s2.y() * atRest_m_s2.y() +
+                                                             atRest_m_s2.z() * atRest_m_s2.z()));
+  const Eigen::Quaternion<T> pitch(cos(halfPitch_rad), T(0), sin(halfPitch_rad), T(0));
+  const Eigen::Quaternion<T> roll(cos(halfRoll_rad), sin(halfRoll_rad), T(0), T(0));
+  return pitch * roll;
+}
+
 template <typename T>
 class MadgwickImuFilter {
  public:

@@ -57,6 +57,15 @@ NavigationSolution<T> integrateStrapdown(const std::vector<Eigen::Quaternion<T>>
                                          const typename Eigen::Quaternion<T>::Vector3& accBias_m_s2,
                                          double samplePeriod_s, std::size_t startSample = 0);
 
+/// The same into `solution`, reusing its storage (the optimiser calls this hundreds of times
+/// per solve: fresh allocations of this size cost as much as the arithmetic).
+template <typename T>
+void integrateStrapdown(const std::vector<Eigen::Quaternion<T>>& sensorToNav,
+                        const Eigen::MatrixX3d& specificForce_m_s2,
+                        const typename Eigen::Quaternion<T>::Vector3& accBias_m_s2,
+                        double samplePeriod_s, std::size_t startSample,
+                        NavigationSolution<T>& solution);
+
 /// The same over a recording's accelerometer, as a Trajectory in the navigation frame
 /// (time_s of the recording, the orientations given, position and velocity; all valid).
 /// The period is 1 / rate_hz. Throws std::invalid_argument as integrateStrapdown(), and when
@@ -91,6 +100,18 @@ NavigationSolution<T> integrateStrapdown(const std::vector<Eigen::Quaternion<T>>
                                          const Eigen::MatrixX3d& specificForce_m_s2,
                                          const typename Eigen::Quaternion<T>::Vector3& accBias_m_s2,
                                          double samplePeriod_s, std::size_t startSample) {
+  NavigationSolution<T> solution;
+  integrateStrapdown(sensorToNav, specificForce_m_s2, accBias_m_s2, samplePeriod_s, startSample,
+                     solution);
+  return solution;
+}
+
+template <typename T>
+void integrateStrapdown(const std::vector<Eigen::Quaternion<T>>& sensorToNav,
+                        const Eigen::MatrixX3d& specificForce_m_s2,
+                        const typename Eigen::Quaternion<T>::Vector3& accBias_m_s2,
+                        double samplePeriod_s, std::size_t startSample,
+                        NavigationSolution<T>& solution) {
   const std::size_t count = sensorToNav.size();
   if (count == 0 || static_cast<std::size_t>(specificForce_m_s2.rows()) != count) {
     throw std::invalid_argument("strapdown: " + std::to_string(count) + " orientations for " +
@@ -111,7 +132,6 @@ NavigationSolution<T> integrateStrapdown(const std::vector<Eigen::Quaternion<T>>
   const auto rows = static_cast<Eigen::Index>(count);
   const auto start = static_cast<Eigen::Index>(startSample);
   const Vector3 up_m_s2(T(0), T(0), T(kNavigationGravity_m_s2));
-  NavigationSolution<T> solution;
   solution.acceleration_m_s2.resize(rows, 3);
   solution.velocity_m_s.resize(rows, 3);
   solution.position_m.resize(rows, 3);
@@ -135,7 +155,6 @@ NavigationSolution<T> integrateStrapdown(const std::vector<Eigen::Quaternion<T>>
     v.row(k) = v.row(k + 1) - halfPeriod_s * (a.row(k) + a.row(k + 1));
     p.row(k) = p.row(k + 1) - halfPeriod_s * (v.row(k) + v.row(k + 1));
   }
-  return solution;
 }
 
 template <typename T>

@@ -179,7 +179,8 @@ SimulatedTrial simulateTrial(const model::PutterModel& putter,
   std::mt19937_64 random(seed);
   SimulatedTrial trial;
   TrialTruth& truth = trial.truth;
-  truth.profile = randomStrokeProfile(random());
+  const StrokeProfile drawn = randomStrokeProfile(random());  // drawn always: same stream
+  truth.profile = settings.profile.value_or(drawn);
   const StrokeMotion motion(truth.profile, random());
   truth.phases = motion.phases();
   truth.truthRate_hz = settings.truthRate_hz;
@@ -226,9 +227,15 @@ SimulatedTrial simulateTrial(const model::PutterModel& putter,
         const double tj = t_s - 0.5 * dt + (j + 0.5) * dt / averaged;
         SensorKinematics kinematics = sensorKinematics(motion, placement, baseFromSensor, tj);
         if (s == headSensor && tj > impactEnd_s) {
+          // A vibration of the mount: its velocity (and its rotation angle) relative to the
+          // head is a damped sine that starts and ends at 0, so the ring adds no lasting
+          // velocity or heading. The accelerometer sees that velocity's derivative, the gyro
+          // the angle's; both are scaled to the amplitude settings at the first instant.
           const double since = tj - impactEnd_s, speed = truth.profile.impactHeadSpeed_m_s;
-          const double wave = std::exp(-since / settings.ring.decay_s) *
-                              std::sin(2.0 * kPi * settings.ring.frequency_hz * since);
+          const double omega = 2.0 * kPi * settings.ring.frequency_hz;
+          const double decay = std::exp(-since / settings.ring.decay_s);
+          const double wave = decay * (std::cos(omega * since) -
+                                       std::sin(omega * since) / (omega * settings.ring.decay_s));
           kinematics.specificForce_m_s2 +=
               settings.ring.accPerHeadSpeed_m_s2_per_m_s * speed * wave * ringAccAxis;
           kinematics.rate_rad_s +=

@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,9 +33,10 @@ struct MarkerCaptureSettings {
   double gapMin_s = 0.03, gapMax_s = 0.35;
 };
 
-/// The head's vibration after impact: a damped sine on the head IMU, not rigid motion.
+/// The head's vibration after impact, not rigid motion: the mount's relative velocity and
+/// rotation angle are damped sines (zero at start and end), seen by the head IMU.
 struct ImpactRing {
-  double accPerHeadSpeed_m_s2_per_m_s = 20.0;  ///< amplitude per m/s of head speed
+  double accPerHeadSpeed_m_s2_per_m_s = 20.0;  ///< initial amplitude per m/s of head speed
   double gyroPerHeadSpeed_rad_s_per_m_s = 0.3;
   double frequency_hz = 240.0;
   double decay_s = 0.012;
@@ -47,6 +49,8 @@ struct TrialSimulationSettings {
   MarkerCaptureSettings markers;
   ImpactRing ring;
   bool randomMatPlacement = true;  ///< otherwise the lab frame is the mat frame
+  /// The stroke to simulate; empty draws a random one from the seed (randomStrokeProfile).
+  std::optional<StrokeProfile> profile;
 };
 
 /// Truth of one sensor at the IMU sample times, lab frame.

@@ -1,5 +1,7 @@
 #include "core/validation/marker_reference.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -124,14 +126,37 @@ void fillVelocity(Trajectory& trajectory) {
   }
 }
 
+void validateBaseline(double baseline_s) {
+  if (!(baseline_s >= 0.0) || !std::isfinite(baseline_s)) {
+    throw std::invalid_argument("angular speed: the baseline must be finite and not negative");
+  }
+}
+
+/// Samples before and after for a baseline at a sample period; `samples` (no sample has both)
+/// when the baseline spans the whole recording.
+std::size_t halfBaselineSamples(double baseline_s, double period_s, std::size_t samples) {
+  const double half = period_s > 0.0 ? 0.5 * baseline_s / period_s : 0.0;
+  if (!(half < static_cast<double>(samples))) return samples;
+  return std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(half)));
+}
+
+/// The rotation angle from `before` to `after` over their time difference.
+double angularSpeed(const Eigen::Quaterniond& before, const Eigen::Quaterniond& after,
+                    double before_s, double after_s) {
+  return before.angularDistance(after) / (after_s - before_s);
+}
+
 }  // namespace
 
 MarkerReference computeMarkerReference(const model::PutterModel& model,
                                        const MarkerRecording& markers,
-                                       const MarkerReferenceOptions& options) {
+                                       const MarkerReferenceOptions& options,
+                                       double angularSpeedBaseline_s) {
   validate(model, markers, options);
+  validateBaseline(angularSpeedBaseline_s);
   MarkerReference reference;
   reference.rate_hz = markers.rate_hz;
+  reference.angularSpeedBaseline_s = angularSpeedBaseline_s;
   const std::vector<std::optional<std::size_t>> recordingIndexOfModel =
       matchMarkers(model, markers, reference.notes);
   const model::PutterFrames body = model::forwardKinematics(model, model::zeroPose(model));
@@ -152,6 +177,22 @@ MarkerReference computeMarkerReference(const model::PutterModel& model,
     }
     for (std::size_t j = 0; j < frames; ++j)
       wholePutterFits.push_back(fitFrame(wholePutter, markers, j));
+  }
+  // The rigid putter's |w| from the whole-putter fits (angularSpeed_rad_s in the header): one
+  // for every sensor on it.
+  const std::size_t half =
+      halfBaselineSamples(angularSpeedBaseline_s, 1.0 / markers.rate_hz, frames);
+  const auto frameTime = [&markers](std::size_t j) { return markers.time_s(j); };
+  std::vector<double> wholePutterSpeed(frames, kNaN);
+  if (useWholePutter) {
+    for (std::size_t j = half; j + half < frames; ++j) {
+      const RigidFitResult& before = wholePutterFits[j - half];
+      const RigidFitResult& after = wholePutterFits[j + half];
+      if (!acceptable(before, options) || !acceptable(after, options)) continue;
+      wholePutterSpeed[j] = angularSpeed(Eigen::Quaterniond(before.bodyToWorld.linear()),
+                                         Eigen::Quaterniond(after.bodyToWorld.linear()),
+                                         frameTime(j - half), frameTime(j + half));
+    }
   }
 
   for (std::size_t s = 0; s < model.sensors.size(); ++s) {
@@ -201,18 +242,38 @@ MarkerReference computeMarkerReference(const model::PutterModel& model,
       sensorReference.markersUsed[j] = fit.pointsUsed;
     }
     fillVelocity(trajectory);
-    sensorReference.angularSpeed_rad_s = angularSpeed_rad_s(trajectory);
+    std::vector<double>& speed = sensorReference.angularSpeed_rad_s;
+    speed.assign(frames, kNaN);
+    for (std::size_t j = half; j + half < frames; ++j) {
+      if (useWholePutter && onRigidPutter && !std::isnan(wholePutterSpeed[j])) {
+        speed[j] = wholePutterSpeed[j];
+      } else if (sensorReference.source[j - half] == FitSource::Plate &&
+                 sensorReference.source[j + half] == FitSource::Plate) {
+        speed[j] = angularSpeed(trajectory.orientation[j - half], trajectory.orientation[j + half],
+                                frameTime(j - half), frameTime(j + half));
+      }
+    }
     reference.sensors.push_back(std::move(sensorReference));
   }
   return reference;
 }
 
-std::vector<double> angularSpeed_rad_s(const Trajectory& trajectory) {
-  std::vector<double> speed(trajectory.size(), kNaN);
-  for (std::size_t k = 1; k + 1 < trajectory.size(); ++k) {
-    if (!trajectory.isValid(k - 1) || !trajectory.isValid(k + 1)) continue;
-    speed[k] = trajectory.orientation[k - 1].angularDistance(trajectory.orientation[k + 1]) /
-               (trajectory.time_s[k + 1] - trajectory.time_s[k - 1]);
+std::vector<double> angularSpeed_rad_s(const Trajectory& trajectory, double baseline_s) {
+  validateBaseline(baseline_s);
+  const std::size_t samples = trajectory.size();
+  if (trajectory.orientation.size() != samples) {
+    throw std::invalid_argument("angular speed: " + std::to_string(samples) + " times but " +
+                                std::to_string(trajectory.orientation.size()) + " orientations");
+  }
+  std::vector<double> speed(samples, kNaN);
+  if (samples < 3) return speed;
+  const double period_s =
+      (trajectory.time_s.back() - trajectory.time_s.front()) / static_cast<double>(samples - 1);
+  const std::size_t half = halfBaselineSamples(baseline_s, period_s, samples);
+  for (std::size_t k = half; k + half < samples; ++k) {
+    if (!trajectory.isValid(k - half) || !trajectory.isValid(k + half)) continue;
+    speed[k] = angularSpeed(trajectory.orientation[k - half], trajectory.orientation[k + half],
+                            trajectory.time_s[k - half], trajectory.time_s[k + half]);
   }
   return speed;
 }

@@ -62,31 +62,58 @@ struct SensorReference {
   std::size_t framesByPlate = 0;
   std::size_t framesByWholePutter = 0;
   std::size_t framesSkipped = 0;
-  /// |w| (rad/s) per frame from the reference orientations (angularSpeed_rad_s()), for the
-  /// time sync.
+  /// |w| (rad/s) per frame over MarkerReference::angularSpeedBaseline_s, for the time sync:
+  /// angle(R[j-h]^T R[j+h]) / (t[j+h] - t[j-h]) as angularSpeed_rad_s() computes it, with both
+  /// ends from the same fit, the best one the options allow:
+  /// - the whole-putter fit, when it is acceptable at both ends and the sensor is on the rigid
+  ///   putter. |w| is the same at every point of a rigid body and in every frame fixed to it,
+  ///   so this is the sensor's own |w| without relying on the calibration of the links between
+  ///   the markers and the sensor (only on the model's marker positions, whose fixed error is
+  ///   a constant rotation of the fit that cancels in R[j-h]^T R[j+h]). Its many, widely spread
+  ///   markers make it less noisy than a plate: at 0.3 mm marker noise 0.12 deg RMS against a
+  ///   plate's 0.31-0.45 deg (tests/core/test_marker_reference.cpp).
+  /// - else the plate, when both ends were fitted to the plate.
+  /// - else NaN: a plate and a whole-putter orientation differ by the model's calibration
+  ///   error, which a difference of the two would turn into a speed. NaN also within h frames
+  ///   of either end of the recording.
   std::vector<double> angularSpeed_rad_s;
 };
 
 struct MarkerReference {
   double rate_hz = 0.0;
+  /// The baseline of every SensorReference::angularSpeed_rad_s, s (0: neighbouring frames).
+  double angularSpeedBaseline_s = 0.0;
   std::vector<SensorReference> sensors;
   /// For people: recording markers not in the model, model markers not in the recording, a
   /// sensor without plate markers or off the rigid putter.
   std::vector<std::string> notes;
 };
 
-/// The reference of every sensor of `model` from `markers`. Throws std::invalid_argument when
-/// the model is invalid (model::findProblem), the recording's rate is not positive, its
+/// The reference of every sensor of `model` from `markers`, with the angular speeds over
+/// `angularSpeedBaseline_s` (s; see angularSpeed_rad_s(); the time sync of a trial uses
+/// ValidationSettings::syncSpeedBaseline_s, trial_validation.h). Throws std::invalid_argument
+/// when the model is invalid (model::findProblem), the recording's rate is not positive, its
 /// position matrix does not have 3 columns per name, the options are out of range
-/// (minMarkers < 3, maxFitRms_m not positive), or two recording markers match one model
-/// marker.
+/// (minMarkers < 3, maxFitRms_m not positive), the baseline is negative or not finite, or two
+/// recording markers match one model marker.
 MarkerReference computeMarkerReference(const model::PutterModel& model,
                                        const MarkerRecording& markers,
-                                       const MarkerReferenceOptions& options = {});
+                                       const MarkerReferenceOptions& options = {},
+                                       double angularSpeedBaseline_s = 0.0);
 
-/// Angular speed |w| (rad/s) at each sample from the orientations of the samples before and
-/// after: angle(q[k-1]^-1 q[k+1]) / (t[k+1] - t[k-1]). NaN unless both neighbours are valid
-/// (so at the first and last sample too).
-std::vector<double> angularSpeed_rad_s(const Trajectory& trajectory);
+/// Angular speed |w| (rad/s) at each sample over a baseline of `baseline_s` (s): from the
+/// orientations h samples before and after, angle(q[k-h]^-1 q[k+h]) / (t[k+h] - t[k-h]),
+/// with h = max(1, round(baseline_s / 2 / T)) and T the mean sample period. NaN unless both
+/// are valid (so within h samples of either end too). A baseline below 3 periods,
+/// including the default 0, uses the neighbouring samples (h = 1).
+///
+/// Why a baseline: differencing divides the orientation noise by the baseline while the
+/// stroke's speed changes over tenths of a second, so a wider baseline keeps the stroke and
+/// loses the noise (up to about 0.1 s; time_sync.h). The difference is symmetric about t[k],
+/// so it smooths the speed without shifting it in time.
+///
+/// Throws std::invalid_argument when baseline_s is negative or not finite, or the
+/// trajectory's orientations and times differ in count.
+std::vector<double> angularSpeed_rad_s(const Trajectory& trajectory, double baseline_s = 0.0);
 
 }  // namespace puttkin::validation

@@ -22,7 +22,9 @@
 // neighbouring-frame differences of orientations with 0.01 deg noise per axis keep the offset
 // within 1.7 ms (100 and 200 Hz SP); 0.02 deg costs up to 3 ms; 0.3 deg (a 4-marker plate fit)
 // loses the stroke altogether. Differencing over a wider baseline, or filtering the
-// orientations first, is the remedy.
+// orientations first, is the remedy: prepareReference() (trial_validation.h) differences the
+// whole-putter fit (0.12 deg) over 0.1 s, within 2.1 ms on 100 simulated trials with 0.3 mm
+// marker noise (tests/core/test_trial_validation.cpp).
 //
 // Pure functions, safe on any thread.
 

@@ -1,0 +1,51 @@
+#pragma once
+// One trial end to end, as `puttkin-cli analyze` and the workstation run it: the IMU
+// recordings aligned on their shared clock, the phases, every requested pipeline, and (with
+// markers) the validation of each against the marker reference. Estimation runs first and
+// never sees the markers; validation consumes its results.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/common/run_control.h"
+#include "core/data/imu_recording.h"
+#include "core/data/marker_recording.h"
+#include "core/estimation/pipeline.h"
+#include "core/io/settings_file.h"
+#include "core/model/putter_model.h"
+#include "core/validation/trial_validation.h"
+
+namespace puttkin::analysis {
+
+struct TrialAnalysis {
+  std::string trialName;
+  estimation::EstimationInput input;  ///< model (as used), aligned IMUs, phases
+  std::vector<std::string> notes;     ///< for people: trimming, sync, alignment problems
+  std::vector<estimation::PipelineResult> pipelines;
+  /// With markers only: the reference and, parallel to `pipelines`, each one's validation.
+  std::optional<validation::TrialReference> reference;
+  std::vector<validation::PipelineValidation> validations;
+};
+
+/// Cuts recordings of one session (one per sensor) to the samples they share: by
+/// SampleTimeFine when every recording has it (Xsens files of one Awinda recording share it;
+/// METHOD section 11), else they must already have the same sample count. time_s starts at 0
+/// at the first shared sample. Returns notes on what was cut. Throws std::invalid_argument
+/// when the recordings share no sample, their rates differ, or their clocks are not on one
+/// grid.
+std::vector<std::string> alignOnSharedClock(std::vector<ImuRecording>& imus,
+                                            const std::vector<std::string>& names);
+
+/// Runs `pipelines` (names from estimation::pipelineNames()) on the trial, then validates
+/// each against `markers` when given. `imus` in model sensor order. Throws
+/// std::invalid_argument for input that cannot be processed (sensor count, clocks, unknown
+/// pipeline, invalid settings) and estimation::PhaseError when the recordings hold no stroke;
+/// a pipeline that fails or is cancelled is a result with its status.
+TrialAnalysis analyzeTrial(const std::string& trialName, const model::PutterModel& model,
+                           std::vector<ImuRecording> imus, const MarkerRecording* markers,
+                           const io::AnalysisSettings& settings,
+                           const std::vector<std::string>& pipelines,
+                           const RunControl& control = {});
+
+}  // namespace puttkin::analysis

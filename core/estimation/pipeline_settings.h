@@ -1,0 +1,142 @@
+#pragma once
+// Every number the estimation pipelines use (METHOD sections 4-6 and 11), with the thesis'
+// values as defaults. The settings file (core/io/settings_file.h, docs/SETTINGS.md) holds
+// exactly these fields; the GUI edits the same file. SI units; names carry them.
+
+#include <string>
+
+#include "core/estimation/madgwick.h"
+#include "core/estimation/phase_segmentation.h"
+
+namespace puttkin::estimation {
+
+/// A closed interval [lower, upper].
+struct ValueRange {
+  double lower = 0.0;
+  double upper = 0.0;
+};
+
+/// Bounds of the optimised parameters, the same for every IMU. Thesis section 3.3.2: "for each
+/// parameter, an upper and lower limit". Each bias bound applies to every axis.
+struct ParameterBounds {
+  /// Madgwick gain, rad/s. Default [0, 0.5]: 0 is gyro integration alone, 0.5 follows the
+  /// accelerometer within about a second, far past what a swing tolerates.
+  ValueRange beta_rad_s{0.0, 0.5};
+  /// Gyroscope bias per axis, rad/s. Default +-0.05 (2.9 deg/s): an MTw's turn-on bias after
+  /// warm-up is about 0.2 deg/s, so this leaves room for a poor sensor without letting the
+  /// optimiser trade a large bias for the objective.
+  ValueRange gyroBias_rad_s{-0.05, 0.05};
+  /// Accelerometer bias per axis, m/s^2. Default +-0.2 (20 mg), ten times a calibrated MTw's
+  /// residual.
+  ValueRange accBias_m_s2{-0.2, 0.2};
+};
+
+/// A constraint g with lower <= g <= upper that can be switched off.
+struct BandConstraint {
+  bool enabled = true;
+  double lower = 0.0;
+  double upper = 0.0;
+};
+
+/// A constraint |g| <= tolerance standing for the thesis' equality g = 0 (METHOD section 11:
+/// the equalities over-determine the problem, so they are narrow bands).
+struct ToleranceConstraint {
+  bool enabled = true;
+  double tolerance = 0.0;
+};
+
+/// Applied to each IMU in each static window (before and after the swing).
+struct StaticPhaseConstraints {
+  /// |mean(f) - b_a| over the window, m/s^2: the bias-corrected specific force is gravity.
+  /// Thesis: [9.80, 9.82]. On the window mean, not per sample: per-sample noise of an MTw at
+  /// 100 Hz (about 0.014 m/s^2 per axis) alone would leave the band.
+  BandConstraint gravityNorm_m_s2{true, 9.80, 9.82};
+  /// |mean gravity-free acceleration| over the window, m/s^2 (thesis: = 0). Default 0.01:
+  /// ten times the noise of a 1-s mean.
+  ToleranceConstraint meanAcceleration_m_s2{true, 0.01};
+  /// |mean velocity| over the window, m/s (thesis: = 0). Default 0.001.
+  ToleranceConstraint meanVelocity_m_s{true, 0.001};
+  /// Speed |v| of every sample of the window, m/s. Thesis: max speed within [0, 0.005]. The
+  /// lower bound is met by any speed; only upper binds.
+  BandConstraint speed_m_s{true, 0.0, 0.005};
+};
+
+/// Applied over the swing.
+struct SwingPhaseConstraints {
+  /// Height of `sensor` above its mean height in the first static window (navigation z, up),
+  /// every swing sample, m. Thesis: [0, 0.1] for the head.
+  BandConstraint height_m{true, 0.0, 0.1};
+  /// The model sensor the height band applies to. Default "head".
+  std::string sensor = "head";
+};
+
+/// What the partial and proposed pipelines minimise besides the constraints:
+///   J / sigma_J^2 + sum over IMUs |b_w - b_w,static|^2 / sigma_w^2 + |b_a|^2 / sigma_a^2
+/// J is the thesis' relative-orientation objective (pipeline.h). The two priors are ours: J
+/// cannot see a gyro bias that both IMUs share (a common rotation rate leaves their relative
+/// orientation unchanged), nor most of an accelerometer bias, so without them the optimiser
+/// drifts along those directions wherever J is flat. b_w,static is the mean gyro over both
+/// static windows, the measurement of the bias the thesis starts from. A sigma of 0 turns its
+/// prior off (the thesis' objective alone).
+struct ObjectiveSettings {
+  /// sigma_J, deg (> 0): the relative-orientation error worth one unit of prior. Default 0.1.
+  double relativeOrientationSigma_deg = 0.1;
+  /// sigma_w, rad/s per axis (>= 0). Default 0.001 (0.06 deg/s): the error of a static-window
+  /// mean with hand tremor.
+  double gyroBiasPriorSigma_rad_s = 0.001;
+  /// sigma_a, m/s^2 per axis (>= 0). Default 0.05 (5 mg), a few times an MTw's residual.
+  double accBiasPriorSigma_m_s2 = 0.05;
+};
+
+/// Stopping rules of the SQP (NLopt LD_SLSQP) and of the unconstrained fit.
+struct OptimiserSettings {
+  /// Evaluations of objective and constraints (each with its gradient) at most. Default 150.
+  int maxEvaluations = 150;
+  /// Stop when a step changes every scaled parameter (StrokeProblem::typicalScale: 0.05 rad/s
+  /// for beta, 0.005 rad/s and 0.02 m/s^2 for the biases) by less than this. Default 1e-3.
+  double parameterTolerance = 1e-3;
+  /// Stop when a step changes the objective by less than this fraction. Default 1e-5: on
+  /// simulated trials tighter tolerances (down to 1e-9 and 1e-6) change the position RMSE by
+  /// less than 0.1 mm and cost twice the evaluations.
+  double relativeObjectiveTolerance = 1e-5;
+  /// A constraint counts as met within this, in units of its own band width (tolerance or
+  /// upper - lower). Default 1e-3.
+  double feasibilityTolerance = 1e-3;
+  /// Elastic mode (METHOD section 11: on honest data a constraint can be infeasible, and the
+  /// solver must still return its best point). Each constraint group g may be exceeded by a
+  /// slack s_g >= 0, in band widths, which costs violationPenalty * s_g in the objective: an
+  /// exact penalty, so a feasible problem keeps its constrained solution when the penalty
+  /// exceeds the constraint's multiplier. In units of the objective (a band width of
+  /// violation costs as much as J = sigma_J^2). Default 1: on simulated trials with honest
+  /// tremor and MTw errors, penalties from 0.3 to 3 give the same accuracy, while 100 lets
+  /// constraints that the data cannot meet (tremor above the speed bound, unmodelled scale
+  /// and misalignment errors) tilt the filters by degrees to shave their violations.
+  double violationPenalty = 1.0;
+};
+
+/// Everything the standard, partial and proposed pipelines read.
+struct PipelineSettings {
+  PhaseSegmentationSettings phases;
+  /// How Madgwick propagates between samples (madgwick.h). Default IntervalMean (MTw).
+  GyroIntegration gyroIntegration = GyroIntegration::IntervalMean;
+  /// The standard pipeline's fixed gain for every IMU, rad/s. Default 0.1, the published
+  /// default of the reference implementations.
+  double standardBeta_rad_s = 0.1;
+  /// The partial and proposed pipelines' starting gain, rad/s (clipped into the beta bounds).
+  /// Default 0, as the thesis (section 3.3.2: "beta and b_a were initialised to null values"):
+  /// a high gain lets the swing's accelerations tilt the filter, which puts the start far from
+  /// the constraints.
+  double startBeta_rad_s = 0.0;
+  ParameterBounds bounds;
+  StaticPhaseConstraints staticPhases;
+  SwingPhaseConstraints swing;
+  ObjectiveSettings objective;
+  OptimiserSettings optimiser;
+};
+
+/// The first problem with `settings`, or an empty string: ranges with lower > upper,
+/// negative gains, tolerances or sigmas, a non-positive evaluation
+/// budget, an empty swing sensor name. (Phase settings are checked by segmentPhases().)
+std::string findProblem(const PipelineSettings& settings);
+
+}  // namespace puttkin::estimation

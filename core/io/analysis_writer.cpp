@@ -1,0 +1,169 @@
+#include "core/io/analysis_writer.h"
+
+#include <cmath>
+#include <system_error>
+
+#include "core/io/atomic_file.h"
+#include "core/io/csv_table_writer.h"
+
+namespace puttkin::io {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+nlohmann::ordered_json number(double value) {
+  return std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json(nullptr);
+}
+
+nlohmann::ordered_json vector3(const Eigen::Vector3d& v) {
+  return nlohmann::ordered_json::array({number(v.x()), number(v.y()), number(v.z())});
+}
+
+nlohmann::ordered_json range(const estimation::SampleRange& r) {
+  return {{"begin_s", r.begin_s}, {"end_s", r.end_s}, {"samples", r.size()}};
+}
+
+nlohmann::ordered_json rmse(const validation::ValidationMetrics& metrics) {
+  return {
+      {"orientation_deg",
+       {{"swing", number(metrics.window.orientation_deg())},
+        {"trial", number(metrics.wholeTrial.orientation_deg())}}},
+      {"position_m",
+       {{"swing", number(metrics.window.position_m)},
+        {"trial", number(metrics.wholeTrial.position_m)}}},
+      {"velocity_m_s",
+       {{"swing", number(metrics.window.velocity_m_s)},
+        {"trial", number(metrics.wholeTrial.velocity_m_s)}}},
+  };
+}
+
+bool inLab(const analysis::TrialAnalysis& analysis, std::size_t pipeline) {
+  return pipeline < analysis.validations.size() && analysis.validations[pipeline].alignment.ok();
+}
+
+}  // namespace
+
+const std::vector<std::string>& trajectoryCsvHeader() {
+  static const std::vector<std::string> header = {
+      "time_s", "qw", "qx", "qy", "qz", "x_m", "y_m", "z_m", "vx_m_s", "vy_m_s", "vz_m_s"};
+  return header;
+}
+
+std::string formatTrajectoryCsv(const Trajectory& trajectory) {
+  Eigen::MatrixXd rows(static_cast<Eigen::Index>(trajectory.size()), 11);
+  for (std::size_t k = 0; k < trajectory.size(); ++k) {
+    const auto r = static_cast<Eigen::Index>(k);
+    const Eigen::Quaterniond& q = trajectory.orientation[k];
+    rows.row(r) << trajectory.time_s[k], q.w(), q.x(), q.y(), q.z(), trajectory.position_m(r, 0),
+        trajectory.position_m(r, 1), trajectory.position_m(r, 2), trajectory.velocity_m_s(r, 0),
+        trajectory.velocity_m_s(r, 1), trajectory.velocity_m_s(r, 2);
+  }
+  return formatCsvTable(trajectoryCsvHeader(), rows, 12);
+}
+
+const Trajectory& outputTrajectory(const analysis::TrialAnalysis& analysis, std::size_t pipeline,
+                                   std::size_t sensor) {
+  if (inLab(analysis, pipeline)) {
+    return analysis.validations[pipeline].sensors.at(sensor).estimateInLab;
+  }
+  return analysis.pipelines.at(pipeline).sensors.at(sensor).trajectory;
+}
+
+nlohmann::ordered_json summaryJson(const analysis::TrialAnalysis& analysis) {
+  const estimation::EstimationInput& input = analysis.input;
+  const estimation::PhaseSegmentation& phases = input.phases;
+  nlohmann::ordered_json summary;
+  summary["format"] = kSummaryFormat;
+  summary["program"] = {{"name", "puttkin"}, {"version", PUTTKIN_VERSION}};
+  summary["trial"] = analysis.trialName;
+  const ImuRecording& first = input.imus.front();
+  summary["imu"] = {{"rate_hz", first.rate_hz},
+                    {"samples", first.size()},
+                    {"duration_s", first.duration_s()},
+                    {"sensors", nlohmann::ordered_json::array()}};
+  for (const model::Sensor& sensor : input.model.sensors)
+    summary["imu"]["sensors"].push_back(sensor.name);
+  if (analysis.reference) {
+    const validation::TimeSyncResult& sync = analysis.reference->sync;
+    summary["sync"] = {{"status", validation::toString(sync.status)},
+                       {"offset_s", number(sync.offset_s)},
+                       {"offsetStandardError_s", number(sync.offsetStandardError_s)},
+                       {"peakCorrelation", number(sync.peakCorrelation)},
+                       {"message", sync.message}};
+  } else {
+    summary["sync"] = {{"status", "no markers"}, {"offset_s", nullptr}};
+  }
+  summary["phases"] = {{"staticBefore", range(phases.staticBefore)},
+                       {"swing", range(phases.swing)},
+                       {"staticAfter", range(phases.staticAfter)},
+                       {"top_s", phases.top.time_s},
+                       {"impact_s", phases.impact.time_s}};
+  nlohmann::ordered_json pipelines = nlohmann::ordered_json::object();
+  for (std::size_t p = 0; p < analysis.pipelines.size(); ++p) {
+    const estimation::PipelineResult& result = analysis.pipelines[p];
+    nlohmann::ordered_json entry;
+    entry["status"] = estimation::toString(result.status);
+    entry["message"] = result.message;
+    entry["runtime_s"] = result.runtime_s;
+    entry["evaluations"] = result.evaluations;
+    entry["objective_deg2"] = number(result.objective_deg2);
+    entry["maxViolation"] = number(result.maxViolation);
+    entry["frame"] = inLab(analysis, p) ? "lab" : "navigation";
+    if (p < analysis.validations.size()) {
+      const validation::FrameAlignment& alignment = analysis.validations[p].alignment;
+      entry["alignment"] = {
+          {"status", validation::toString(alignment.status)},
+          {"yaw_deg", number(alignment.yaw_rad * kRadToDeg)},
+          {"headingResidualRms_deg", number(alignment.headingResidualRms_rad * kRadToDeg)},
+          {"positionResidualRms_m", number(alignment.positionResidualRms_m)}};
+    }
+    entry["constraints"] = nlohmann::ordered_json::array();
+    for (const estimation::ConstraintReport& c : result.constraints) {
+      entry["constraints"].push_back({{"name", c.name},
+                                      {"lower", c.lower},
+                                      {"upper", c.upper},
+                                      {"minimum", number(c.minimum)},
+                                      {"maximum", number(c.maximum)},
+                                      {"violation", number(c.violation)}});
+    }
+    nlohmann::ordered_json sensors = nlohmann::ordered_json::object();
+    for (std::size_t s = 0; s < result.sensors.size(); ++s) {
+      const estimation::SensorEstimate& estimate = result.sensors[s];
+      nlohmann::ordered_json sensor = {
+          {"beta", estimate.beta_rad_s},
+          {"gyro_bias_rad_s", vector3(estimate.gyroBias_rad_s)},
+          {"acc_bias_m_s2", vector3(estimate.accBias_m_s2)},
+          {"trajectory", result.pipeline + "/" + estimate.sensor + ".csv"}};
+      if (p < analysis.validations.size())
+        sensor["rmse"] = rmse(analysis.validations[p].sensors.at(s).metrics);
+      sensors[estimate.sensor] = std::move(sensor);
+    }
+    entry["sensors"] = std::move(sensors);
+    pipelines[result.pipeline] = std::move(entry);
+  }
+  summary["pipelines"] = std::move(pipelines);
+  summary["notes"] = analysis.notes;
+  return summary;
+}
+
+void writeTrialOutputs(const std::filesystem::path& folder,
+                       const analysis::TrialAnalysis& analysis) {
+  std::error_code error;
+  std::filesystem::create_directories(folder, error);
+  if (error) throw WriteError(folder, "cannot create the folder: " + error.message());
+  for (std::size_t p = 0; p < analysis.pipelines.size(); ++p) {
+    const estimation::PipelineResult& result = analysis.pipelines[p];
+    const std::filesystem::path pipelineFolder = folder / result.pipeline;
+    std::filesystem::create_directories(pipelineFolder, error);
+    if (error) {
+      throw WriteError(pipelineFolder, "cannot create the folder: " + error.message());
+    }
+    for (std::size_t s = 0; s < result.sensors.size(); ++s) {
+      writeFileAtomically(pipelineFolder / (result.sensors[s].sensor + ".csv"),
+                          formatTrajectoryCsv(outputTrajectory(analysis, p, s)));
+    }
+  }
+  writeFileAtomically(folder / "summary.json", summaryJson(analysis).dump(2) + "\n");
+}
+
+}  // namespace puttkin::io

@@ -1,0 +1,107 @@
+#pragma once
+// Validation of one trial's estimates against the marker system (METHOD section 7), end to
+// end: the reference pose of every IMU from the markers, the IMU-to-SP clock offset, the
+// reference resampled onto the IMU clock, and for each pipeline the lab alignment from the
+// first static window and the RMS errors over the swing and the whole trial.
+//
+// Sync. Both IMUs share one clock, so a trial has one offset. Each sensor's gyro speed is
+// correlated with its own SP angular speed (findTimeOffset), and the trial takes the ok result
+// with the highest peak correlation; the others are named in its message. Why not one signal
+// of all sensors (a sum of squared speeds): r^2 is the share of the SP speed's variance the
+// IMU explains, so the highest r is the cleanest pair, whereas a sum would mix a bad sensor (a
+// noisy plate fallback, a clipped or ringing IMU, a gap) into the good one and lose every
+// frame where one sensor is unknown (and all of them with one IMU missing). When both sensors
+// are on the rigid putter their SP speeds are the same whole-putter speed (marker_reference.h)
+// and the candidates differ only by IMU noise, so little is lost: on 100 simulated trials
+// (defaults) the worst error was 2.1 ms (median 0.26 ms) this way and 1.9 ms (median 0.22 ms)
+// with the root mean square of the sensors' speeds.
+//
+// Validation consumes estimation results (trajectories, phases); estimation never reads
+// this. Pure functions, safe on any thread.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/data/imu_recording.h"
+#include "core/data/marker_recording.h"
+#include "core/data/trajectory.h"
+#include "core/estimation/phase_segmentation.h"
+#include "core/model/putter_model.h"
+#include "core/validation/frame_alignment.h"
+#include "core/validation/marker_reference.h"
+#include "core/validation/metrics.h"
+#include "core/validation/resample.h"
+#include "core/validation/time_sync.h"
+
+namespace puttkin::validation {
+
+/// Every threshold of the validation (the "validation" section of the settings file).
+struct ValidationSettings {
+  MarkerReferenceOptions reference;
+  TimeSyncSettings sync;
+  ResampleOptions resample;
+  /// Baseline of the SP angular speed fed to the time sync, s (> 0): the rotation between
+  /// the frames this far apart (half before, half after) over its duration
+  /// (angularSpeed_rad_s(), marker_reference.h). Wider than one frame because a 4-marker plate
+  /// fit's orientation noise, differentiated frame to frame, drowns the stroke (time_sync.h).
+  /// Default 0.1: on 100 simulated trials (0.3 mm marker noise, whole-putter speed, 100 Hz SP)
+  /// the worst sync error was 3.0 ms at 0.06 s, 2.9 ms at 0.08 s, 2.1 ms at 0.1 s (median
+  /// 0.26 ms) and 2.6 ms at 0.12 s; 0.04 s left 8 of 100 beyond 2.5 ms (up to 6.5 ms). At a
+  /// 200 Hz SP 0.1 s gives 1.7 ms at worst (60 trials). The stroke's speed changes over tenths
+  /// of a second, so 0.1 s smooths it little, and symmetrically (no shift). With plate speeds
+  /// only (the whole-putter fit refused, e.g. an uncalibrated model) 0.1 s still leaves about
+  /// 1 trial in 7 beyond 2.5 ms (up to 6 ms): calibrate the model first.
+  double syncSpeedBaseline_s = 0.1;
+};
+
+/// The reference side of a trial, independent of any pipeline.
+struct TrialReference {
+  MarkerReference markers;  ///< per sensor, on the SP clock
+  TimeSyncResult sync;      ///< t_sp = t_imu - sync.offset_s
+  /// Per sensor (model order), the reference at the IMU sample times (IMU clock, lab frame);
+  /// all samples invalid when the sync failed.
+  std::vector<Trajectory> onImuClock;
+};
+
+/// One sensor of one pipeline against its reference.
+struct SensorValidation {
+  std::string sensor;
+  /// The estimate mapped by the alignment (IMU clock); all samples invalid when it failed.
+  Trajectory estimateInLab;
+  ValidationMetrics metrics;  ///< window = the swing phase
+};
+
+struct PipelineValidation {
+  FrameAlignment alignment;               ///< one for all sensors of the pipeline
+  std::vector<SensorValidation> sensors;  ///< model order
+};
+
+/// The reference of every model sensor from `markers` and the clock offset to the IMUs
+/// (`imus` in model sensor order, sample-aligned; the IMU clock is the first one's time_s). A
+/// sync that fails on the data (any status but Ok, including Ambiguous and PeakAtSearchLimit)
+/// is reported in `sync`, not thrown, and leaves every onImuClock sample invalid. Throws
+/// std::invalid_argument as computeMarkerReference() and findTimeOffset() do for invalid
+/// input, and when the IMU count differs from the model's sensors, an IMU has no gyroscope row
+/// per sample, the IMUs are not sample-aligned (count, rate or times), or
+/// syncSpeedBaseline_s is not positive.
+TrialReference prepareReference(const model::PutterModel& model, const MarkerRecording& markers,
+                                const std::vector<ImuRecording>& imus,
+                                const ValidationSettings& settings = {});
+
+/// Aligns and scores one pipeline's estimates (`estimates` in model sensor order, one
+/// navigation frame shared by all sensors, on the IMU clock) against `reference`. The
+/// alignment is fitted to all sensors jointly over the samples of the first static window of
+/// `phases` only, [staticBefore.begin, staticBefore.end); the metrics' window is the swing,
+/// [swing.begin, swing.end). When the alignment fails (e.g. the sync failed, so no reference
+/// sample is valid) no estimateInLab sample is valid and every error is NaN: an estimate that
+/// is not in the lab is not scored. Throws std::invalid_argument when the counts or time bases
+/// disagree: the number of estimates and reference sensors, a trajectory's sample count or
+/// times (more than 1 us from the reference's), the phases' samples beyond the trajectories
+/// or their times off the time base, an empty first static window, or a trajectory whose
+/// containers disagree in size.
+PipelineValidation validateEstimates(const TrialReference& reference,
+                                     const std::vector<Trajectory>& estimates,
+                                     const estimation::PhaseSegmentation& phases);
+
+}  // namespace puttkin::validation
