@@ -4,6 +4,8 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 cmake --preset release >/dev/null
-cmake --build --preset release --target puttkin_bench_readers
-build/release/tests/bench/puttkin_bench_readers --benchmark_repetitions=7 \
-  --benchmark_report_aggregates_only=true "$@"
+cmake --build --preset release --target puttkin_bench_readers puttkin_bench_pipelines
+for bench in puttkin_bench_readers puttkin_bench_pipelines; do
+  "build/release/tests/bench/$bench" --benchmark_repetitions=7 \
+    --benchmark_report_aggregates_only=true "$@"
+done

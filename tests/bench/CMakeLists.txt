@@ -5,3 +5,10 @@ add_executable(puttkin_bench_readers bench_readers.cpp)
 target_include_directories(puttkin_bench_readers PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(puttkin_bench_readers PRIVATE puttkin_core benchmark::benchmark
                       benchmark::benchmark_main)
+
+add_executable(puttkin_bench_pipelines bench_pipelines.cpp)
+target_include_directories(puttkin_bench_pipelines PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(puttkin_bench_pipelines PRIVATE
+  PUTTKIN_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
+target_link_libraries(puttkin_bench_pipelines PRIVATE puttkin_core Ceres::ceres benchmark::benchmark
+                      benchmark::benchmark_main)

@@ -1,5 +1,5 @@
 # Tests of puttkin-cli as a script uses it: run the real program, check exit codes and output.
-add_executable(puttkin_cli_tests test_cli_inspect.cpp)
+add_executable(puttkin_cli_tests cli_runner.h test_cli_analyze.cpp test_cli_inspect.cpp)
 target_include_directories(puttkin_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(puttkin_cli_tests PRIVATE
   PUTTKIN_CLI_PATH="$<TARGET_FILE:puttkin-cli>"

@@ -1,0 +1,46 @@
+#pragma once
+// Runs the real puttkin-cli as a separate process, the way scripts run it.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+namespace {
+
+struct ProcessResult {
+  int exitCode = -1;
+  std::string out;  ///< stdout
+  std::string err;  ///< stderr
+};
+
+ProcessResult runCli(const std::string& arguments) {
+  const auto errPath = std::filesystem::temp_directory_path() /
+                       ("puttkin_cli_err_" + std::to_string(::getpid()) + ".txt");
+  const std::string command =
+      std::string(PUTTKIN_CLI_PATH) + " " + arguments + " 2>" + errPath.string();
+  ProcessResult result;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return result;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.out.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream errFile(errPath);
+  result.err.assign(std::istreambuf_iterator<char>(errFile), std::istreambuf_iterator<char>());
+  std::filesystem::remove(errPath);
+  return result;
+}
+
+std::string sample(const std::string& name) {
+  return std::string(PUTTKIN_SAMPLE_SESSION_DIR) + "/" + name;
+}
+
+}  // namespace
