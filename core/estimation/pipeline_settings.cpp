@@ -74,6 +74,9 @@ std::string findProblem(const PipelineSettings& settings) {
   if (!(optimiser.violationPenalty > 0.0 && std::isfinite(optimiser.violationPenalty))) {
     return "optimiser.violationPenalty: must be finite and > 0";
   }
+  if (!(optimiser.constraintBlock_s >= 0.0 && std::isfinite(optimiser.constraintBlock_s))) {
+    return "optimiser.constraintBlock_s: must be finite and >= 0";
+  }
   return {};
 }
 

@@ -112,6 +112,12 @@ struct OptimiserSettings {
   /// constraints that the data cannot meet (tremor above the speed bound, unmodelled scale
   /// and misalignment errors) tilt the filters by degrees to shave their violations.
   double violationPenalty = 1.0;
+  /// Bounds that hold at every sample (static-phase speed, swing height) are checked as the
+  /// extreme of each block of this duration, s: exact, with one constraint row per block
+  /// instead of per sample. 0 gives one row per sample. Default 0.1: SLSQP's subproblems with
+  /// per-sample rows (about 1100 on a 6 s trial) took 40 % of the proposed pipeline's time;
+  /// on simulated trials blocks of 0.05 to 0.2 s give the same accuracy.
+  double constraintBlock_s = 0.1;
 };
 
 /// Everything the standard, partial and proposed pipelines read.

@@ -68,6 +68,24 @@ Eigen::Matrix<T, 1, 3> windowMean(const Eigen::Matrix<T, Eigen::Dynamic, 3>& row
          T(static_cast<double>(window.size()));
 }
 
+/// `range` cut into consecutive blocks of about `blockDuration_s` (the last one takes the
+/// remainder); one block per sample when blockDuration_s is 0.
+std::vector<SampleRange> blocks(const SampleRange& range, double blockDuration_s) {
+  const double period_s =
+      range.duration_s() / static_cast<double>(std::max<std::size_t>(range.size(), 1));
+  const auto samplesPerBlock =
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(blockDuration_s / period_s)));
+  std::vector<SampleRange> result;
+  for (std::size_t begin = range.begin; begin < range.end; begin += samplesPerBlock) {
+    std::size_t end = begin + samplesPerBlock;
+    if (end > range.end || range.end - end < samplesPerBlock / 2) end = range.end;
+    const double begin_s = range.begin_s + period_s * static_cast<double>(begin - range.begin);
+    result.push_back({begin, end, begin_s, begin_s + period_s * static_cast<double>(end - begin)});
+    if (end == range.end) break;
+  }
+  return result;
+}
+
 double componentValue(const SensorParameters<double>& p, int component) {
   if (component == 0) return p.beta_rad_s;
   if (component <= 3) return p.gyroBias_rad_s[component - 1];
@@ -186,6 +204,7 @@ StrokeProblem::StrokeProblem(const EstimationInput& input, const PipelineSetting
 
   const StaticPhaseConstraints& still = settings.staticPhases;
   const SwingPhaseConstraints& swing = settings.swing;
+  const double blockDuration_s = settings.optimiser.constraintBlock_s;
   bool swingSensorFound = false;
   for (std::size_t sensor = 0; sensor < sensorCount; ++sensor) {
     const std::string& name = input.model.sensors[sensor].name;
@@ -199,23 +218,24 @@ StrokeProblem::StrokeProblem(const EstimationInput& input, const PipelineSetting
       if (still.gravityNorm_m_s2.enabled) {
         const std::size_t group = addGroup("gravityNorm_m_s2", still.gravityNorm_m_s2.lower,
                                            still.gravityNorm_m_s2.upper, false);
-        terms_.push_back({sensor, Quantity::GravityNorm, window, group, w});
+        terms_.push_back({sensor, Quantity::GravityNorm, window, group, w, Side::Both});
       }
       if (still.meanAcceleration_m_s2.enabled) {
         const std::size_t group =
             addGroup("meanAcceleration_m_s2", 0.0, still.meanAcceleration_m_s2.tolerance, true);
-        terms_.push_back({sensor, Quantity::MeanAccelerationSquared, window, group, w});
+        terms_.push_back({sensor, Quantity::MeanAccelerationSquared, window, group, w, Side::Both});
       }
       if (still.meanVelocity_m_s.enabled) {
         const std::size_t group =
             addGroup("meanVelocity_m_s", 0.0, still.meanVelocity_m_s.tolerance, true);
-        terms_.push_back({sensor, Quantity::MeanVelocitySquared, window, group, w});
+        terms_.push_back({sensor, Quantity::MeanVelocitySquared, window, group, w, Side::Both});
       }
       if (still.speed_m_s.enabled) {
         const std::size_t group =
             addGroup("speed_m_s", still.speed_m_s.lower, still.speed_m_s.upper, true);
-        for (std::size_t k = window.begin; k < window.end; ++k) {
-          terms_.push_back({sensor, Quantity::SpeedSquared, SampleRange{k, k + 1}, group, w});
+        for (const SampleRange& block : blocks(window, blockDuration_s)) {
+          terms_.push_back({sensor, Quantity::MaxSpeedSquared, block, group, w, Side::Upper});
+          terms_.push_back({sensor, Quantity::MinSpeedSquared, block, group, w, Side::Lower});
         }
       }
     }
@@ -223,8 +243,10 @@ StrokeProblem::StrokeProblem(const EstimationInput& input, const PipelineSetting
       swingSensorFound = true;
       groups_.push_back(
           {name + ".swing.height_m", swing.height_m.lower, swing.height_m.upper, false});
-      for (std::size_t k = input.phases.swing.begin; k < input.phases.swing.end; ++k) {
-        terms_.push_back({sensor, Quantity::Height, SampleRange{k, k + 1}, groups_.size() - 1, -1});
+      const std::size_t group = groups_.size() - 1;
+      for (const SampleRange& block : blocks(input.phases.swing, blockDuration_s)) {
+        terms_.push_back({sensor, Quantity::MaxHeight, block, group, -1, Side::Upper});
+        terms_.push_back({sensor, Quantity::MinHeight, block, group, -1, Side::Lower});
       }
     }
   }
@@ -234,22 +256,27 @@ StrokeProblem::StrokeProblem(const EstimationInput& input, const PipelineSetting
   }
 }
 
+std::size_t StrokeProblem::rowCount(const Term& term) const {
+  const Group& group = groups_[term.group];
+  // A norm's lower bound of 0 always holds: no row.
+  const std::size_t lowerRows = group.squared && group.lower <= 0.0 ? 0 : 1;
+  switch (term.side) {
+    case Side::Upper: return 1;
+    case Side::Lower: return lowerRows;
+    case Side::Both: return 1 + lowerRows;
+  }
+  return 0;
+}
+
 std::vector<std::size_t> StrokeProblem::constraintGroups() const {
   std::vector<std::size_t> groups;
-  for (const Term& term : terms_) {
-    const Group& group = groups_[term.group];
-    const std::size_t rows = group.squared ? (group.lower > 0.0 ? 2 : 1) : 2;
-    groups.insert(groups.end(), rows, term.group);
-  }
+  for (const Term& term : terms_) groups.insert(groups.end(), rowCount(term), term.group);
   return groups;
 }
 
 std::size_t StrokeProblem::constraintCount() const {
   std::size_t count = 0;
-  for (const Term& term : terms_) {
-    const Group& group = groups_[term.group];
-    count += group.squared ? (group.lower > 0.0 ? 2 : 1) : 2;
-  }
+  for (const Term& term : terms_) count += rowCount(term);
   return count;
 }
 
@@ -304,6 +331,17 @@ std::vector<SensorParameters<double>> StrokeProblem::unpack(const Eigen::VectorX
   return parameters;
 }
 
+template <typename T, typename SampleValue>
+T StrokeProblem::extreme(const Term& term, const SampleValue& valueAt) {
+  const bool largest = term.side == Side::Upper;
+  T best = valueAt(term.window.begin);
+  for (std::size_t k = term.window.begin + 1; k < term.window.end; ++k) {
+    T value = valueAt(k);
+    if (largest ? value > best : value < best) best = value;
+  }
+  return best;
+}
+
 template <typename T>
 void StrokeProblem::quantities(std::size_t sensor, const SensorPass<T>& pass,
                                const SensorParameters<T>& parameters,
@@ -328,16 +366,23 @@ void StrokeProblem::quantities(std::size_t sensor, const SensorPass<T>& pass,
       case Quantity::MeanVelocitySquared:
         values.push_back(windowMean<T>(navigation.velocity_m_s, term.window).squaredNorm());
         break;
-      case Quantity::SpeedSquared:
-        values.push_back(navigation.velocity_m_s.row(static_cast<Eigen::Index>(term.window.begin))
-                             .squaredNorm());
+      case Quantity::MaxSpeedSquared:
+      case Quantity::MinSpeedSquared:
+        values.push_back(extreme<T>(term, [&](std::size_t k) {
+          return T(navigation.velocity_m_s.row(static_cast<Eigen::Index>(k)).squaredNorm());
+        }));
         break;
-      case Quantity::Height:
+      case Quantity::MaxHeight:
+      case Quantity::MinHeight:
         if (!addressHeightKnown) {
           addressHeight_m = windowMean<T>(navigation.position_m, input_.phases.staticBefore)(2);
           addressHeightKnown = true;
         }
-        values.push_back(navigation.position_m(static_cast<Eigen::Index>(term.window.begin), 2) -
+        values.push_back(extreme<T>(term,
+                                    [&](std::size_t k) {
+                                      return T(
+                                          navigation.position_m(static_cast<Eigen::Index>(k), 2));
+                                    }) -
                          addressHeight_m);
         break;
     }
@@ -389,6 +434,8 @@ void StrokeProblem::evaluate(const Eigen::VectorXd& x, Evaluation& evaluation) c
       if (term.sensor != sensor) continue;
       const Group& group = groups_[term.group];
       const SensorJet& g = values[next++];
+      const bool upper = term.side != Side::Lower;
+      const bool lower = term.side != Side::Upper;
       if (group.squared) {
         // A smoothed norm, sqrt(|v|^2 + eps^2) with eps a tenth of the band: differentiable
         // at 0, and growing linearly (not quadratically) far outside the band, which keeps
@@ -396,12 +443,12 @@ void StrokeProblem::evaluate(const Eigen::VectorXd& x, Evaluation& evaluation) c
         using std::sqrt;
         const double epsilon = 0.1 * group.upper;
         const SensorJet norm = sqrt(g + epsilon * epsilon);
-        addConstraint(sensor, (norm - group.upper) / group.upper);
-        if (group.lower > 0.0) addConstraint(sensor, (group.lower - norm) / group.upper);
+        if (upper) addConstraint(sensor, (norm - group.upper) / group.upper);
+        if (lower && group.lower > 0.0) addConstraint(sensor, (group.lower - norm) / group.upper);
       } else {
         const double width = group.upper - group.lower;
-        addConstraint(sensor, (g - group.upper) / width);
-        addConstraint(sensor, (group.lower - g) / width);
+        if (upper) addConstraint(sensor, (g - group.upper) / width);
+        if (lower) addConstraint(sensor, (group.lower - g) / width);
       }
     }
   }
@@ -479,8 +526,8 @@ std::vector<ConstraintReport> StrokeProblem::report(const Eigen::VectorXd& x) co
       const double value = groups_[term.group].squared ? std::sqrt(values[next]) : values[next];
       ++next;
       ConstraintReport& r = reports[term.group];
-      r.minimum = std::min(r.minimum, value);
-      r.maximum = std::max(r.maximum, value);
+      if (term.side != Side::Upper) r.minimum = std::min(r.minimum, value);
+      if (term.side != Side::Lower) r.maximum = std::max(r.maximum, value);
     }
   }
   for (ConstraintReport& r : reports) {

@@ -13,6 +13,12 @@
 // (sqrt(|g|^2 + (tol/10)^2) - tol) / tol (its gradient exists at g = 0). Which constraints exist is
 // fixed when the problem is built (phases and settings), so their count never changes between
 // evaluations.
+//
+// Bounds that hold at every sample (static-phase speed, swing height) enter as one row per
+// block of settings.optimiser.constraintBlock_s (the block's largest speed; its highest and
+// lowest height): exact values, so a point the optimiser finds feasible is feasible sample by
+// sample, with about a tenth of the rows that SLSQP's quadratic subproblems would otherwise
+// carry (they cost more than the filter passes with one row per sample).
 
 #include <Eigen/Core>
 
@@ -101,15 +107,21 @@ class StrokeProblem {
     GravityNorm,
     MeanAccelerationSquared,
     MeanVelocitySquared,
-    SpeedSquared,
-    Height
+    MaxSpeedSquared,
+    MinSpeedSquared,
+    MaxHeight,
+    MinHeight
   };
+  /// Which side of its group's band a term is checked against (the Max quantities go with
+  /// Upper, the Min ones with Lower).
+  enum class Side { Both, Upper, Lower };
   struct Term {
     std::size_t sensor;
     Quantity quantity;
-    SampleRange window;  ///< samples the statistic runs over, or the one sample
+    SampleRange window;  ///< samples the statistic runs over (a window or a block)
     std::size_t group;   ///< index into groups_
     int staticWindow;    ///< 0 before, 1 after the swing; -1 for swing terms
+    Side side;
   };
   struct Group {
     std::string name;
@@ -117,6 +129,13 @@ class StrokeProblem {
     double upper;
     bool squared;  ///< the terms hold squares of the natural value
   };
+
+  /// Constraint rows of `term` (0 to 2).
+  std::size_t rowCount(const Term& term) const;
+
+  /// The largest (Side::Upper) or smallest (Side::Lower) valueAt(k) over the term's samples.
+  template <typename T, typename SampleValue>
+  static T extreme(const Term& term, const SampleValue& valueAt);
 
   /// The values of `sensor`'s terms, in term order, into `values`.
   template <typename T>

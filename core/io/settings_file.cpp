@@ -194,6 +194,7 @@ void visitFields(V& v, estimation::OptimiserSettings& s) {
   v.field("relativeObjectiveTolerance", s.relativeObjectiveTolerance, Range::NonNegative);
   v.field("feasibilityTolerance", s.feasibilityTolerance, Range::NonNegative);
   v.field("violationPenalty", s.violationPenalty, Range::Positive);
+  v.field("constraintBlock_s", s.constraintBlock_s, Range::NonNegative);
 }
 
 template <typename V>

@@ -192,6 +192,47 @@ TEST(Pipelines, StrokeProblemGradientsMatchCentralDifferences) {
   RecordProperty("worstConstraintJacobianError", std::to_string(worstConstraint));
 }
 
+TEST(Pipelines, BlockConstraintsAreTheSampleConstraintsWithFewerRows) {
+  const sim::SimulatedTrial trial = sim::simulateTrial(bladePutter(), {}, 11);
+  const estimation::EstimationInput input =
+      estimation::makeEstimationInput(bladePutter(), trial.imus);
+  estimation::PipelineSettings perSample;
+  perSample.optimiser.constraintBlock_s = 0.0;
+  const estimation::PipelineSettings blocks;  // default 0.1 s
+  std::vector<estimation::SensorParameters<double>> start(2);
+  start[0].beta_rad_s = 0.04;
+  start[1].accBias_m_s2 = {0.02, -0.01, 0.03};
+  const estimation::StrokeProblem samples(input, perSample, start, {true, true, true}, true);
+  const estimation::StrokeProblem blocked(input, blocks, start, {true, true, true}, true);
+  EXPECT_LT(blocked.constraintCount() * 5, samples.constraintCount());
+  ASSERT_EQ(blocked.constraintGroupCount(), samples.constraintGroupCount());
+  const std::vector<estimation::ConstraintReport> bySample = samples.report(samples.startPoint());
+  const std::vector<estimation::ConstraintReport> byBlock = blocked.report(blocked.startPoint());
+  ASSERT_EQ(bySample.size(), byBlock.size());
+  for (std::size_t g = 0; g < bySample.size(); ++g) {
+    SCOPED_TRACE(bySample[g].name);
+    EXPECT_EQ(byBlock[g].name, bySample[g].name);
+    EXPECT_NEAR(byBlock[g].minimum, bySample[g].minimum, 1e-12);
+    EXPECT_NEAR(byBlock[g].maximum, bySample[g].maximum, 1e-12);
+  }
+  // The optimiser's view: the worst row of each group is the same number either way.
+  const auto worstPerGroup = [](const estimation::StrokeProblem& problem) {
+    const estimation::StrokeProblem::Evaluation at = problem.evaluate(problem.startPoint());
+    const std::vector<std::size_t> groups = problem.constraintGroups();
+    std::vector<double> worst(problem.constraintGroupCount(), -1e300);
+    for (Eigen::Index i = 0; i < at.constraints.size(); ++i) {
+      double& w = worst[groups[static_cast<std::size_t>(i)]];
+      w = std::max(w, at.constraints[i]);
+    }
+    return worst;
+  };
+  const std::vector<double> sampleWorst = worstPerGroup(samples);
+  const std::vector<double> blockWorst = worstPerGroup(blocked);
+  for (std::size_t g = 0; g < sampleWorst.size(); ++g) {
+    EXPECT_NEAR(blockWorst[g], sampleWorst[g], 1e-12) << bySample[g].name;
+  }
+}
+
 TEST(Pipelines, CancelReturnsPromptlyWithTheBestPoint) {
   const sim::SimulatedTrial trial = sim::simulateTrial(bladePutter(), {}, 8);
   const estimation::EstimationInput input =

@@ -79,6 +79,7 @@ void expectSameSettings(const io::AnalysisSettings& actual, const io::AnalysisSe
   PUTTKIN_EXPECT_SAME(estimation.optimiser.relativeObjectiveTolerance);
   PUTTKIN_EXPECT_SAME(estimation.optimiser.feasibilityTolerance);
   PUTTKIN_EXPECT_SAME(estimation.optimiser.violationPenalty);
+  PUTTKIN_EXPECT_SAME(estimation.optimiser.constraintBlock_s);
   PUTTKIN_EXPECT_SAME(validation.reference.mode);
   PUTTKIN_EXPECT_SAME(validation.reference.maxFitRms_m);
   PUTTKIN_EXPECT_SAME(validation.reference.minMarkers);
@@ -96,7 +97,7 @@ void expectSameSettings(const io::AnalysisSettings& actual, const io::AnalysisSe
 
 /// Keys the file holds: "format" and one leaf per field expectSameSettings() compares. A new
 /// field must be added there, in changedSettings() and in docs/SETTINGS.md.
-constexpr std::size_t kLeafCount = 52;
+constexpr std::size_t kLeafCount = 53;
 
 /// Valid settings with every field away from its default (values that need many digits
 /// where a double can hold them).
@@ -131,6 +132,7 @@ io::AnalysisSettings changedSettings() {
   s.estimation.optimiser.relativeObjectiveTolerance = 1e-10;
   s.estimation.optimiser.feasibilityTolerance = 2e-3;
   s.estimation.optimiser.violationPenalty = 3.0;
+  s.estimation.optimiser.constraintBlock_s = 0.05;
   s.validation.reference.mode = ReferenceMode::PlateOnly;
   s.validation.reference.maxFitRms_m = 0.0031234567890123;
   s.validation.reference.minMarkers = 4;
@@ -378,8 +380,8 @@ TEST(SettingsFile, AnUnknownKeyIsAnErrorNamingIt) {
       {"penalty misspelt",
        {{"estimation", {{"optimiser", {{"violationPenalties", 1}}}}}},
        "estimation.optimiser.violationPenalties: unknown key (expected maxEvaluations, "
-       "parameterTolerance, relativeObjectiveTolerance, feasibilityTolerance or "
-       "violationPenalty)"},
+       "parameterTolerance, relativeObjectiveTolerance, feasibilityTolerance, "
+       "violationPenalty or constraintBlock_s)"},
       {"tolerance key on a band",
        {{"estimation", {{"staticPhases", {{"speed_m_s", {{"tolerance", 0.1}}}}}}}},
        "estimation.staticPhases.speed_m_s.tolerance: unknown key (expected enabled, lower or "
