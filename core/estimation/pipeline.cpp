@@ -166,17 +166,57 @@ double proposedMerit(const EstimationInput& input, const PipelineSettings& setti
   return std::isfinite(merit) ? merit : std::numeric_limits<double>::infinity();
 }
 
-/// The proposed pipeline's start from the orientation fit: its accelerometer biases fitted
-/// to the static windows when that lowers the merit, else zero (the fit assumes the drift
+/// The proposed pipeline's starts from the orientation fit, best merit first: its
+/// accelerometer biases fitted to the static windows, and zero (the fit assumes the drift
 /// comes from b_a; a gyro bias error left by the orientation fit can make it worse).
-std::vector<SensorParameters<double>> proposedStart(
+std::vector<std::vector<SensorParameters<double>>> proposedStarts(
     const EstimationInput& input, const PipelineSettings& settings,
     const std::vector<SensorParameters<double>>& orientationFit) {
   std::vector<SensorParameters<double>> fitted =
       fitAccelerometerBiasesToStaticWindows(input, settings, orientationFit);
-  return proposedMerit(input, settings, fitted) < proposedMerit(input, settings, orientationFit)
-             ? fitted
-             : orientationFit;
+  if (proposedMerit(input, settings, fitted) < proposedMerit(input, settings, orientationFit)) {
+    return {std::move(fitted), orientationFit};
+  }
+  return {orientationFit, std::move(fitted)};
+}
+
+/// J (deg^2) at `parameters`.
+double relativeOrientation_deg2(const EstimationInput& input, const PipelineSettings& settings,
+                                const std::vector<SensorParameters<double>>& parameters) {
+  const StrokeProblem problem(input, settings, parameters, FreeParameters{false, false, false},
+                              false);
+  return problem.evaluate(Eigen::VectorXd()).relativeOrientation_deg2;
+}
+
+/// The proposed pipeline's constrained solve from the best start. Freeing b_a normally lowers
+/// J below the orientation fit's; when the solve ends above it, it met the constraints by
+/// tilting the filters (a local minimum its start led into), and the next start is tried too,
+/// the lower merit kept.
+Solved solveProposed(const EstimationInput& input, const PipelineSettings& settings,
+                     const std::vector<SensorParameters<double>>& orientationFit,
+                     const RunControl& control) {
+  const double orientationFit_deg2 = relativeOrientation_deg2(input, settings, orientationFit);
+  Solved best;
+  double bestMerit = std::numeric_limits<double>::infinity();
+  int evaluations = 0;
+  for (std::vector<SensorParameters<double>>& start :
+       proposedStarts(input, settings, orientationFit)) {
+    Solved solved = solve(input, settings, std::move(start), FreeParameters{true, true, true}, true,
+                          control, "proposed");
+    evaluations += solved.result.evaluations;
+    const PipelineStatus status = solved.result.status;
+    const double merit = proposedMerit(input, settings, solved.parameters);
+    const bool first = evaluations == solved.result.evaluations;
+    const bool tilted =
+        relativeOrientation_deg2(input, settings, solved.parameters) > orientationFit_deg2;
+    if (first || merit < bestMerit) {
+      best = std::move(solved);
+      bestMerit = merit;
+    }
+    if (!tilted || status == PipelineStatus::Cancelled || status == PipelineStatus::Failed) break;
+  }
+  best.result.evaluations = evaluations;
+  return best;
 }
 
 }  // namespace
@@ -235,8 +275,7 @@ PipelineResult runPipeline(const std::string& name, const EstimationInput& input
     if (name == "proposed" && solved.result.status != PipelineStatus::Cancelled &&
         solved.result.status != PipelineStatus::Failed) {
       const int orientationEvaluations = solved.result.evaluations;
-      solved = solve(input, settings, proposedStart(input, settings, solved.parameters),
-                     FreeParameters{true, true, true}, true, control, name);
+      solved = solveProposed(input, settings, solved.parameters, control);
       solved.result.evaluations += orientationEvaluations;
     }
     parameters = solved.parameters;

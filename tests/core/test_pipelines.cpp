@@ -127,6 +127,9 @@ TEST(Pipelines, ProposedRecoversInjectedBiasesAndBeatsStandard) {
     for (std::size_t s = 0; s < trial.imus.size(); ++s) {
       SCOPED_TRACE("seed " + std::to_string(seed) + " sensor " + std::to_string(s));
       EXPECT_LT(proposed.metrics[s].window.position_m, standard.metrics[s].window.position_m);
+      // Seed 4's first start leads into a local minimum that tilts the shaft's filter (5.9 cm);
+      // the second start (pipeline.cpp, solveProposed) brings it to 2.3 mm.
+      EXPECT_LT(proposed.metrics[s].window.position_m, 0.015);
       const sim::SensorTruth& truth = trial.truth.sensors[s];
       const Eigen::Vector3d trueGyroBias = truth.gyroBias_rad_s.colwise().mean().transpose();
       const Eigen::Vector3d trueAccBias = truth.accBias_m_s2.colwise().mean().transpose();
