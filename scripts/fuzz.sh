@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzzes every reader with libFuzzer (clang, ASan + UBSan).
+# Fuzzes every reader and the settings file with libFuzzer (clang, ASan + UBSan).
 #   scripts/fuzz.sh [SECONDS_PER_READER]      default 60
 # The seed corpus is tests/fuzz/corpus/<reader>/ plus, when present, the real files of
 # ../shared/data/external. New inputs go to build/fuzz-corpus/<reader>/ (not the repo);
@@ -16,7 +16,7 @@ dpkg-query -W -f='${Status}' clang libclang-rt-14-dev 2>/dev/null | grep -c "ok 
   --no-install-recommends clang libclang-rt-14-dev >/dev/null; }
 
 cmake --preset fuzz >/dev/null
-targets=(xsens_mt_manager xsens_dot numeric_table vicon_csv c3d detect_format)
+targets=(xsens_mt_manager xsens_dot numeric_table vicon_csv c3d detect_format settings_file)
 cmake --build --preset fuzz --target "${targets[@]/#/fuzz_}"
 
 # Real files that seed each reader (copied into the build folder's corpus, never the repo).
