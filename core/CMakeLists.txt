@@ -1,18 +1,24 @@
 # puttkin_core: the Qt-free heart of Puttkin. Links only Eigen, Ceres, NLopt and json;
 # no Qt or VTK type may appear in its headers (docs/ARCHITECTURE.md).
 add_library(puttkin_core STATIC
+  analysis/session_analysis.cpp
+  analysis/session_analysis.h
   analysis/session_table.cpp
   analysis/session_table.h
   analysis/trial_analysis.cpp
   analysis/trial_analysis.h
   analysis/trial_files.cpp
   analysis/trial_files.h
+  analysis/trial_series.cpp
+  analysis/trial_series.h
   data/imu_recording.h
   data/marker_recording.h
   data/provenance.h
   data/recordings.cpp
   estimation/madgwick.cpp
   estimation/madgwick.h
+  common/resources.cpp
+  common/resources.h
   common/run_control.h
   estimation/phase_segmentation.cpp
   estimation/phase_segmentation.h
@@ -67,6 +73,8 @@ add_library(puttkin_core STATIC
   model/putter_model.h
   model/putter_model_json.cpp
   model/putter_model_json.h
+  model/putter_posing.cpp
+  model/putter_posing.h
   sim/imu_error_model.cpp
   sim/imu_error_model.h
   sim/quintic.cpp
@@ -98,5 +106,8 @@ target_link_libraries(puttkin_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE Ceres::ceres NLopt::nlopt)
 target_compile_definitions(puttkin_core PUBLIC PUTTKIN_VERSION="${PROJECT_VERSION}")
+# Where findResource()/findSampleSession() look last: the trees this build came from.
+set_source_files_properties(common/resources.cpp PROPERTIES COMPILE_DEFINITIONS
+  "PUTTKIN_SOURCE_RESOURCES_DIR=\"${PROJECT_SOURCE_DIR}/resources\";PUTTKIN_BUILD_SAMPLE_SESSION_DIR=\"${PROJECT_BINARY_DIR}/sample-session\"")
 set_target_properties(puttkin_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 puttkin_set_warnings(puttkin_core)

@@ -24,6 +24,7 @@ add_executable(puttkin_core_tests
   core/test_pipelines.cpp
   core/test_putter_model.cpp
   core/test_putter_model_json.cpp
+  core/test_putter_posing.cpp
   core/test_real_marker_files.cpp
   core/test_recording_summary.cpp
   core/test_resample.cpp
@@ -35,6 +36,7 @@ add_executable(puttkin_core_tests
   core/test_strapdown.cpp
   core/test_text.cpp
   core/test_time_sync.cpp
+  core/test_trial_series.cpp
   core/test_trial_validation.cpp
   core/test_validation_metrics.cpp
   core/test_vicon_csv_reader.cpp

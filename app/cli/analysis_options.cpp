@@ -4,7 +4,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "app/cli/resources.h"
+#include "core/common/resources.h"
 #include "core/estimation/phase_segmentation.h"
 #include "core/io/atomic_file.h"
 #include "core/io/read_error.h"
@@ -28,7 +28,8 @@ AnalysisOptions declareAnalysisOptions(OptionParser& parser) {
 
 ResolvedAnalysisOptions resolveAnalysisOptions(
     const AnalysisOptions& options, const std::optional<std::filesystem::path>& defaultModel,
-    const std::optional<std::filesystem::path>& defaultStatic) {
+    const std::optional<std::filesystem::path>& defaultStatic,
+    const std::optional<std::filesystem::path>& defaultSettings) {
   ResolvedAnalysisOptions resolved;
   std::filesystem::path modelFile;
   if (*options.model) {
@@ -41,7 +42,11 @@ ResolvedAnalysisOptions resolveAnalysisOptions(
   std::optional<std::filesystem::path> staticCapture = defaultStatic;
   if (*options.staticCapture) staticCapture = std::filesystem::path(**options.staticCapture);
   resolved.model = analysis::prepareModel(modelFile, staticCapture);
-  if (*options.settings) resolved.settings = io::loadSettings(**options.settings);
+  if (*options.settings) {
+    resolved.settings = io::loadSettings(**options.settings);
+  } else if (defaultSettings) {
+    resolved.settings = io::loadSettings(*defaultSettings);
+  }
   resolved.pipelines = estimation::pipelineNames();
   if (*options.pipelines) {
     resolved.pipelines.clear();

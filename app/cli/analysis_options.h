@@ -35,12 +35,13 @@ struct ResolvedAnalysisOptions {
 };
 
 /// Loads the model (the bundled blade putter by default; calibrated with --static), the
-/// settings file, and checks the pipeline names. `defaultModel`/`defaultStatic` are used
-/// when the options are absent (batch: the session's files). Throws as the readers do and
-/// std::invalid_argument for an unknown pipeline.
+/// settings file, and checks the pipeline names. `defaultModel`/`defaultStatic`/
+/// `defaultSettings` are used when the options are absent (batch: the session's files).
+/// Throws as the readers do and std::invalid_argument for an unknown pipeline.
 ResolvedAnalysisOptions resolveAnalysisOptions(
     const AnalysisOptions& options, const std::optional<std::filesystem::path>& defaultModel = {},
-    const std::optional<std::filesystem::path>& defaultStatic = {});
+    const std::optional<std::filesystem::path>& defaultStatic = {},
+    const std::optional<std::filesystem::path>& defaultSettings = {});
 
 /// Runs `body`, turning every exception into a message on stderr: exit 1 for bad input
 /// files (ReadError, invalid input), 3 for a failure to write, 1 otherwise.

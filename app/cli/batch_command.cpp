@@ -11,9 +11,8 @@
 #include "app/cli/analysis_options.h"
 #include "app/cli/commands.h"
 #include "app/cli/options.h"
-#include "core/analysis/session_table.h"
+#include "core/analysis/session_analysis.h"
 #include "core/io/analysis_writer.h"
-#include "core/io/atomic_file.h"
 #include "core/io/session_file.h"
 
 namespace puttkin::cli {
@@ -33,12 +32,9 @@ int runBatch(const Arguments& arguments) {
   return runGuarded("batch", [&] {
     const auto started = std::chrono::steady_clock::now();
     const io::Session session = io::loadSession(positional->front());
-    const std::optional<std::filesystem::path> staticCapture =
-        session.staticCaptureFile.empty()
-            ? std::nullopt
-            : std::optional<std::filesystem::path>(session.resolve(session.staticCaptureFile));
-    const ResolvedAnalysisOptions resolved =
-        resolveAnalysisOptions(options, session.resolve(session.modelFile), staticCapture);
+    const ResolvedAnalysisOptions resolved = resolveAnalysisOptions(
+        options, session.resolve(session.modelFile), analysis::staticCaptureOf(session),
+        analysis::settingsFileOf(session));
     for (const std::string& note : resolved.model.notes) std::cout << "note: " << note << '\n';
     const std::filesystem::path outFolder(**out);
 
@@ -51,19 +47,9 @@ int runBatch(const Arguments& arguments) {
       for (std::size_t t = next++; t < trialCount; t = next++) {
         const io::SessionTrial& trial = session.trials[t];
         try {
-          std::map<std::string, std::filesystem::path> imuFiles;
-          for (const auto& [sensor, file] : trial.imuFiles)
-            imuFiles[sensor] = session.resolve(file);
-          const std::optional<std::filesystem::path> markerFile =
-              trial.markerFile.empty()
-                  ? std::nullopt
-                  : std::optional<std::filesystem::path>(session.resolve(trial.markerFile));
-          analysis::TrialRecordings recordings = analysis::readTrialRecordings(
-              resolved.model.model, imuFiles, markerFile, resolved.readOptions);
           analysis::TrialAnalysis result =
-              analysis::analyzeTrial(trial.name, resolved.model.model, std::move(recordings.imus),
-                                     recordings.markers ? &*recordings.markers : nullptr,
-                                     resolved.settings, resolved.pipelines);
+              analysis::analyzeSessionTrial(session, t, resolved.model.model, resolved.settings,
+                                            resolved.pipelines, resolved.readOptions);
           io::writeTrialOutputs(outFolder / trial.name, result);
           const std::lock_guard<std::mutex> lock(printing);
           printTrialLine(std::cout, result);
@@ -86,9 +72,7 @@ int runBatch(const Arguments& arguments) {
     for (auto& result : results) {
       if (result) analysed.push_back(std::move(*result));
     }
-    io::writeFileAtomically(outFolder / "table.csv", io::formatCsv(analysis::rmseTable(analysed)));
-    io::writeFileAtomically(outFolder / "runtimes.csv",
-                            io::formatCsv(analysis::runtimeTable(analysed)));
+    io::writeSessionTables(outFolder, analysed);
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const std::size_t failed = trialCount - analysed.size();

@@ -4,7 +4,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/options.h"
-#include "app/cli/resources.h"
+#include "core/common/resources.h"
 #include "core/io/read_error.h"
 #include "core/sim/session_writer.h"
 

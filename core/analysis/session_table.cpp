@@ -58,13 +58,13 @@ Statistic describe(std::vector<double> values) {
   return s;
 }
 
-io::CsvTable rmseTable(const std::vector<TrialAnalysis>& trials) {
+io::CsvTable rmseTable(const std::vector<const TrialAnalysis*>& trials) {
   io::CsvTable table;
   table.header = {"pipeline", "sensor", "metric", "phase", "mean", "std", "median", "trials"};
   std::vector<std::string> pipelines;
   std::vector<std::string> sensors;
-  for (const TrialAnalysis& trial : trials) {
-    for (const estimation::PipelineResult& result : trial.pipelines) {
+  for (const TrialAnalysis* trial : trials) {
+    for (const estimation::PipelineResult& result : trial->pipelines) {
       if (std::find(pipelines.begin(), pipelines.end(), result.pipeline) == pipelines.end()) {
         pipelines.push_back(result.pipeline);
       }
@@ -79,10 +79,11 @@ io::CsvTable rmseTable(const std::vector<TrialAnalysis>& trials) {
     for (const std::string& sensor : sensors) {
       for (const Column& column : kColumns) {
         std::vector<double> values;
-        for (const TrialAnalysis& trial : trials) {
-          for (std::size_t p = 0; p < trial.validations.size() && p < trial.pipelines.size(); ++p) {
-            if (trial.pipelines[p].pipeline != pipeline) continue;
-            for (const validation::SensorValidation& v : trial.validations[p].sensors) {
+        for (const TrialAnalysis* trial : trials) {
+          for (std::size_t p = 0; p < trial->validations.size() && p < trial->pipelines.size();
+               ++p) {
+            if (trial->pipelines[p].pipeline != pipeline) continue;
+            for (const validation::SensorValidation& v : trial->validations[p].sensors) {
               if (v.sensor == sensor) values.push_back(column.value(v.metrics));
             }
           }
@@ -95,8 +96,8 @@ io::CsvTable rmseTable(const std::vector<TrialAnalysis>& trials) {
       }
     }
     std::vector<double> runtimes;
-    for (const TrialAnalysis& trial : trials) {
-      for (const estimation::PipelineResult& result : trial.pipelines) {
+    for (const TrialAnalysis* trial : trials) {
+      for (const estimation::PipelineResult& result : trial->pipelines) {
         if (result.pipeline == pipeline) runtimes.push_back(result.runtime_s);
       }
     }
@@ -108,17 +109,34 @@ io::CsvTable rmseTable(const std::vector<TrialAnalysis>& trials) {
   return table;
 }
 
-io::CsvTable runtimeTable(const std::vector<TrialAnalysis>& trials) {
+io::CsvTable runtimeTable(const std::vector<const TrialAnalysis*>& trials) {
   io::CsvTable table;
   table.header = {"trial", "pipeline", "status", "runtime_s", "evaluations"};
-  for (const TrialAnalysis& trial : trials) {
-    for (const estimation::PipelineResult& result : trial.pipelines) {
-      table.rows.push_back({trial.trialName, result.pipeline, estimation::toString(result.status),
+  for (const TrialAnalysis* trial : trials) {
+    for (const estimation::PipelineResult& result : trial->pipelines) {
+      table.rows.push_back({trial->trialName, result.pipeline, estimation::toString(result.status),
                             io::formatNumber(result.runtime_s, kDigits),
                             std::to_string(result.evaluations)});
     }
   }
   return table;
+}
+
+namespace {
+std::vector<const TrialAnalysis*> pointersTo(const std::vector<TrialAnalysis>& trials) {
+  std::vector<const TrialAnalysis*> pointers;
+  pointers.reserve(trials.size());
+  for (const TrialAnalysis& trial : trials) pointers.push_back(&trial);
+  return pointers;
+}
+}  // namespace
+
+io::CsvTable rmseTable(const std::vector<TrialAnalysis>& trials) {
+  return rmseTable(pointersTo(trials));
+}
+
+io::CsvTable runtimeTable(const std::vector<TrialAnalysis>& trials) {
+  return runtimeTable(pointersTo(trials));
 }
 
 }  // namespace puttkin::analysis

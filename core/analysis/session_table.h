@@ -24,9 +24,11 @@ Statistic describe(std::vector<double> values);
 /// position_m, velocity_m_s (phases swing, trial) from validated trials, and runtime_s
 /// (sensor "all", phase "trial") from every trial. Pipelines in the order of the first
 /// trial that ran them.
+io::CsvTable rmseTable(const std::vector<const TrialAnalysis*>& trials);
 io::CsvTable rmseTable(const std::vector<TrialAnalysis>& trials);
 
 /// Columns trial,pipeline,status,runtime_s,evaluations: one row per trial and pipeline.
+io::CsvTable runtimeTable(const std::vector<const TrialAnalysis*>& trials);
 io::CsvTable runtimeTable(const std::vector<TrialAnalysis>& trials);
 
 }  // namespace puttkin::analysis

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <system_error>
 
+#include "core/analysis/session_table.h"
 #include "core/io/atomic_file.h"
 #include "core/io/csv_table_writer.h"
 
@@ -164,6 +165,15 @@ void writeTrialOutputs(const std::filesystem::path& folder,
     }
   }
   writeFileAtomically(folder / "summary.json", summaryJson(analysis).dump(2) + "\n");
+}
+
+void writeSessionTables(const std::filesystem::path& folder,
+                        const std::vector<analysis::TrialAnalysis>& trials) {
+  std::error_code error;
+  std::filesystem::create_directories(folder, error);
+  if (error) throw WriteError(folder, "cannot create the folder: " + error.message());
+  writeFileAtomically(folder / "table.csv", formatCsv(analysis::rmseTable(trials)));
+  writeFileAtomically(folder / "runtimes.csv", formatCsv(analysis::runtimeTable(trials)));
 }
 
 }  // namespace puttkin::io

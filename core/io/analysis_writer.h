@@ -13,6 +13,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/analysis/trial_analysis.h"
 #include "core/data/trajectory.h"
@@ -40,5 +41,11 @@ const Trajectory& outputTrajectory(const analysis::TrialAnalysis& analysis, std:
 /// atomically. Throws WriteError.
 void writeTrialOutputs(const std::filesystem::path& folder,
                        const analysis::TrialAnalysis& analysis);
+
+/// Writes table.csv (analysis::rmseTable) and runtimes.csv (analysis::runtimeTable) of
+/// `trials` into `folder` (created if needed), atomically (docs/ANALYSIS_OUTPUT.md). Throws
+/// WriteError.
+void writeSessionTables(const std::filesystem::path& folder,
+                        const std::vector<analysis::TrialAnalysis>& trials);
 
 }  // namespace puttkin::io

@@ -52,6 +52,7 @@ Session parseSession(std::string_view text, const std::string& fileName) {
   session.name = requireString(json, "name", "", fileName, false);
   session.modelFile = requireString(json, "model", "", fileName);
   session.staticCaptureFile = requireString(json, "static_capture", "", fileName, false);
+  session.settingsFile = requireString(json, "settings", "", fileName, false);
   const auto trials = json.find("trials");
   if (trials == json.end() || !trials->is_array()) {
     throw ReadError::atLine(fileName, 0, "trials: expected an array");
@@ -92,6 +93,9 @@ std::string formatSession(const Session& session) {
   json["model"] = relativeTo(session.modelFile, session.folder);
   if (!session.staticCaptureFile.empty()) {
     json["static_capture"] = relativeTo(session.staticCaptureFile, session.folder);
+  }
+  if (!session.settingsFile.empty()) {
+    json["settings"] = relativeTo(session.settingsFile, session.folder);
   }
   json["trials"] = Json::array();
   for (const SessionTrial& trial : session.trials) {

@@ -21,6 +21,8 @@ struct Session {
   std::string name;
   std::filesystem::path modelFile;          ///< putter-model/1 file
   std::filesystem::path staticCaptureFile;  ///< marker capture for calibration, may be empty
+  /// puttkin-settings/1 file the session is analysed with; empty for the defaults
+  std::filesystem::path settingsFile;
   std::vector<SessionTrial> trials;
   std::filesystem::path folder;  ///< where relative paths start (the session file's folder)
 

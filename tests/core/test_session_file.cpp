@@ -23,14 +23,23 @@ TEST(SessionFile, RoundTripKeepsRelativePaths) {
   session.folder = "/data/lab";
   session.modelFile = "/data/lab/model.json";
   session.staticCaptureFile = "static/capture.c3d";
+  session.settingsFile = "/data/lab/lab.settings.json";
   session.trials.push_back(
       {"t1", {{"shaft", "/data/lab/t1/s.txt"}, {"head", "t1/h.txt"}}, "/elsewhere/m.csv", ""});
   const io::Session read = io::parseSession(io::formatSession(session), "s.json");
   EXPECT_EQ(read.name, "lab day");
   EXPECT_EQ(read.modelFile, "model.json");
+  EXPECT_EQ(read.settingsFile, "lab.settings.json");
   EXPECT_EQ(read.trials.at(0).imuFiles.at("shaft"), "t1/s.txt");
   EXPECT_EQ(read.trials.at(0).markerFile, "/elsewhere/m.csv");  // outside the folder: absolute
   EXPECT_TRUE(read.trials.at(0).truthFile.empty());
+}
+
+TEST(SessionFile, TheSettingsKeyIsOptional) {
+  const io::Session read = io::parseSession(
+      R"({"format": "puttkin-session/1", "model": "m.json", "trials": []})", "s.json");
+  EXPECT_TRUE(read.settingsFile.empty());
+  EXPECT_EQ(io::formatSession(read).find("settings"), std::string::npos);
 }
 
 TEST(SessionFile, BadFilesNameTheKey) {
