@@ -51,7 +51,8 @@ if(PUTTKIN_BUILD_GUI)
   find_package(MPI REQUIRED COMPONENTS C)
   find_package(VTK 9.1 REQUIRED COMPONENTS
                GUISupportQt RenderingOpenGL2 RenderingCore InteractionStyle
-               RenderingAnnotation FiltersSources CommonCore)
+               RenderingAnnotation RenderingFreeType FiltersSources FiltersCore IOImage
+               CommonCore CommonDataModel CommonMath)
   add_subdirectory(ui)
   add_subdirectory(app/gui)
 endif()

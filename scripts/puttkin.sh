@@ -48,15 +48,15 @@ build() {
 }
 
 run_main_job() {
-  # Until the workstation exists, the main job shows the bundled sample session as
-  # puttkin-cli sees it: the session, then every file of its first trial.
-  local cli="build/release/app/cli/puttkin-cli" session="build/release/sample-session"
-  echo "== the bundled sample session: $session/session.json"
-  grep -c '"name": "trial_' "$session/session.json" | sed 's/^/trials: /'
-  for file in "$session"/static/static_capture.csv "$session"/trial_01/*.txt "$session"/trial_01/markers.csv; do
-    echo
-    "$cli" inspect "$file"
-  done
+  # The workstation on the bundled sample session. Without a display (a server, CI) the
+  # same session runs headless through puttkin-cli batch instead.
+  local gui="build/release/app/gui/puttkin" session="build/release/sample-session/session.json"
+  if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+    echo "== starting the workstation on the sample session ($session)"
+    exec "$gui" "$session"
+  fi
+  echo "== no display: analysing the sample session headless (puttkin-cli batch)"
+  build/release/app/cli/puttkin-cli batch "$session" --out build/release/sample-results
 }
 
 run_tests() {

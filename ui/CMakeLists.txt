@@ -3,6 +3,30 @@ set(CMAKE_AUTOMOC ON)
 add_library(puttkin_ui STATIC
   mainwindow/main_window.cpp
   mainwindow/main_window.h
+  model/calibration_worker.cpp
+  model/calibration_worker.h
+  model/model_panel.cpp
+  model/model_panel.h
+  plots/chart_view.cpp
+  plots/chart_view.h
+  plots/session_plots.cpp
+  plots/session_plots.h
+  plots/trial_plots.cpp
+  plots/trial_plots.h
+  run/analysis_runner.cpp
+  run/analysis_runner.h
+  session/import_dialog.cpp
+  session/import_dialog.h
+  session/session_document.cpp
+  session/session_document.h
+  session/session_panel.cpp
+  session/session_panel.h
+  settings/settings_fields.cpp
+  settings/settings_fields.h
+  settings/settings_panel.cpp
+  settings/settings_panel.h
+  view3d/playback_bar.cpp
+  view3d/playback_bar.h
   view3d/putter_view.cpp
   view3d/putter_view.h
 )
@@ -10,6 +34,8 @@ target_include_directories(puttkin_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(puttkin_ui
   PUBLIC puttkin_core Qt5::Widgets Qt5::Charts Qt5::PrintSupport Qt5::Concurrent Qt5::Svg
          VTK::GUISupportQt VTK::RenderingOpenGL2 VTK::RenderingCore VTK::InteractionStyle
-  PRIVATE VTK::RenderingAnnotation VTK::FiltersSources VTK::CommonCore)
-vtk_module_autoinit(TARGETS puttkin_ui MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  PRIVATE VTK::RenderingAnnotation VTK::RenderingFreeType VTK::FiltersSources VTK::FiltersCore
+          VTK::IOImage VTK::CommonCore VTK::CommonDataModel VTK::CommonMath)
+vtk_module_autoinit(TARGETS puttkin_ui MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
+                    VTK::RenderingFreeType)
 puttkin_set_warnings(puttkin_ui)

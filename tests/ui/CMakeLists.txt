@@ -10,4 +10,5 @@ find_program(PUTTKIN_XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME ui.main_window
          COMMAND ${PUTTKIN_XVFB_RUN} -a -s "-screen 0 1600x1000x24"
                  $<TARGET_FILE:puttkin_ui_tests>)
-set_tests_properties(ui.main_window PROPERTIES LABELS ui TIMEOUT 300)
+# Alone: it measures event-loop stalls and cancel latency, which a parallel test would skew.
+set_tests_properties(ui.main_window PROPERTIES LABELS ui TIMEOUT 300 RUN_SERIAL TRUE)

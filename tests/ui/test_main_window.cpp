@@ -1,18 +1,38 @@
-// The real main window, shown on a (virtual) X display and looked at like a user would.
+// The real main window, shown on a (virtual) X display and driven like a user drives it:
+// open the sample session, edit a bound, run a pipeline in the worker, cancel, import a bad
+// file, look at the screen.
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <QDir>
+#include <QDockWidget>
+#include <QElapsedTimer>
 #include <QImage>
 #include <QMenuBar>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStandardPaths>
 #include <QSurfaceFormat>
+#include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
+#include <QUndoStack>
 
+#include <algorithm>
 #include <cmath>
 
+#include "core/io/session_file.h"
 #include "ui/mainwindow/main_window.h"
+#include "ui/plots/session_plots.h"
+#include "ui/plots/trial_plots.h"
+#include "ui/run/analysis_runner.h"
+#include "ui/session/session_document.h"
+#include "ui/session/session_panel.h"
+#include "ui/settings/settings_panel.h"
 #include "ui/view3d/putter_view.h"
 
 namespace {
+
+using puttkin::ui::MainWindow;
 
 // Standard deviation of the grey level: a blank (one-colour) image has none.
 double greyLevelSpread(const QImage& image) {
@@ -31,41 +51,210 @@ double greyLevelSpread(const QImage& image) {
   return std::sqrt(std::max(0.0, sumSquares / count - mean * mean));
 }
 
+/// A shown main window with the sample session open, errors not modal.
+void openSample(MainWindow& window) {
+  window.setInteractive(false);
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  QVERIFY2(window.openSampleSession(), qPrintable(window.lastMessage()));
+  QCOMPARE(window.document()->trialCount(), std::size_t{22});
+}
+
 }  // namespace
 
 class MainWindowTest : public QObject {
   Q_OBJECT
  private slots:
-  void showsTitleMenusAndA3dView() {
-    puttkin::ui::MainWindow window;
+  void initTestCase() {
+    // Keep the tests' layout and recent files away from the user's.
+    QStandardPaths::setTestModeEnabled(true);
+    QSettings().clear();
+  }
+
+  void showsMenusDocksAndA3dView() {
+    MainWindow window;
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QCOMPARE(window.windowTitle(), QStringLiteral("Puttkin"));
+    QVERIFY(window.windowTitle().contains(QStringLiteral("Puttkin")));
     QStringList menus;
     for (QAction* action : window.menuBar()->actions()) menus << action->text();
-    QCOMPARE(menus, (QStringList{"&File", "&View", "&Help"}));
+    QCOMPARE(menus, (QStringList{"&File", "&Edit", "&Run", "&View", "&Help"}));
+    QStringList docks;
+    for (QDockWidget* dock : window.findChildren<QDockWidget*>()) docks << dock->windowTitle();
+    for (const char* expected :
+         {"Session", "Settings", "Putter model", "Trial plots", "Session plots", "Log"}) {
+      QVERIFY2(docks.contains(QString::fromLatin1(expected)), expected);
+    }
     QVERIFY(window.findChild<QVTKOpenGLNativeWidget*>() != nullptr);
   }
 
-  void rendersANonBlankScreenshot() {
-    puttkin::ui::MainWindow window;
-    window.resize(1280, 800);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    window.putterView()->resetView();
-    QTest::qWait(200);
-    const QImage view = window.putterView()->grab().toImage();
+  void runsTheProposedPipelineOnOneTrialInTheWorker() {
+    MainWindow window;
+    openSample(window);
+    QVERIFY(!window.isWindowModified());
+    window.sessionPanel()->setCurrentTrial(0);
+    QCOMPARE(window.sessionPanel()->statusText(0), QStringLiteral("not run"));
+
+    // Edit the head-height bound as a user would: the document takes it, the title is marked.
+    QVERIFY(
+        window.settingsPanel()->setNumber(QStringLiteral("estimation.swing.height_m.upper"), 0.08));
+    QCOMPARE(window.document()->settings().estimation.swing.height_m.upper, 0.08);
+    QVERIFY(window.isWindowModified());
+
+    window.setCheckedPipelines({QStringLiteral("proposed")});
+    QSignalSpy finished(&window, &MainWindow::runFinished);
+    window.runSelectedTrial();
+    QVERIFY(window.isRunning());
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(finished.first().first().toBool(), false);  // not cancelled
+
+    const puttkin::ui::TrialState& state = window.document()->trials()[0];
+    QVERIFY2(state.analysis != nullptr, qPrintable(state.error));
+    QVERIFY(!state.stale);
+    QCOMPARE(state.analysis->pipelines.size(), std::size_t{1});
+    QCOMPARE(state.analysis->pipelines[0].pipeline, std::string("proposed"));
+    QVERIFY(state.analysis->reference.has_value());
+    QCOMPARE(window.sessionPanel()->statusText(0), QStringLiteral("done"));
+    // The plots and the 3D view show it: the pipeline's series plus the reference.
+    QVERIFY(window.trialPlots()->seriesCount(QStringLiteral("Position")) >= 2);
+    QVERIFY(window.putterView()->pathCount() >= 2);
+    QCOMPARE(window.sessionPlots()->barSetCount(), 1);
+
+    // Another edit (the beta range) makes the result stale; undo brings the range back and
+    // leaves the height bound as it was.
+    QVERIFY(window.settingsPanel()->setNumber(QStringLiteral("estimation.bounds.beta_rad_s.upper"),
+                                              0.3));
+    QCOMPARE(window.sessionPanel()->statusText(0), QStringLiteral("stale"));
+    window.undoStack()->undo();
+    QCOMPARE(window.document()->settings().estimation.bounds.beta_rad_s.upper, 0.5);
+    QCOMPARE(window.document()->settings().estimation.swing.height_m.upper, 0.08);
+  }
+
+  void cancelStopsARunWithinAFractionOfASecond() {
+    MainWindow window;
+    openSample(window);
+    QSignalSpy started(window.runner(), &puttkin::ui::AnalysisRunner::progress);
+    QSignalSpy finished(&window, &MainWindow::runFinished);
+    window.runAllTrials();
+    QVERIFY(started.wait(30000));  // an optimiser is running
+    QElapsedTimer clock;
+    clock.start();
+    window.cancelRun();
+    QVERIFY(finished.wait(5000));
+    const qint64 stop_ms = clock.elapsed();
+    QCOMPARE(finished.first().first().toBool(), true);
+    QVERIFY2(stop_ms < 500, qPrintable(QStringLiteral("stopped after %1 ms").arg(stop_ms)));
+    std::size_t analysed = 0;
+    for (const auto& trial : window.document()->trials()) analysed += trial.analysis ? 1 : 0;
+    QVERIFY(analysed < 22);
+    QVERIFY(!window.isRunning());
+  }
+
+  void theWindowNeverStallsWhileASessionRuns() {
+    MainWindow window;
+    openSample(window);
+    window.setCheckedPipelines({QStringLiteral("standard"), QStringLiteral("proposed")});
+    // A 5 ms timer on the GUI thread: the longest gap between its ticks is the longest
+    // time the event loop was blocked. "While the session runs" ends when the last trial's
+    // result has been taken in; the redraw of the shown trial's 3D scene after that (one
+    // render, about 0.1 s on this machine's software OpenGL) is reported separately.
+    QElapsedTimer clock;
+    qint64 last_ms = 0;
+    qint64 longestGapWhileRunning_ms = 0;
+    qint64 longestGapOverall_ms = 0;
+    int finishedTrials = 0;
+    QTimer ticker;
+    ticker.setInterval(5);
+    QObject::connect(&ticker, &QTimer::timeout, [&] {
+      const qint64 now_ms = clock.elapsed();
+      const qint64 gap_ms = now_ms - last_ms;
+      longestGapOverall_ms = std::max(longestGapOverall_ms, gap_ms);
+      if (finishedTrials < 22)
+        longestGapWhileRunning_ms = std::max(longestGapWhileRunning_ms, gap_ms);
+      last_ms = now_ms;
+    });
+    QObject::connect(window.runner(), &puttkin::ui::AnalysisRunner::trialFinished,
+                     [&] { ++finishedTrials; });
+    QSignalSpy finished(&window, &MainWindow::runFinished);
+    window.runAllTrials();
+    clock.start();
+    ticker.start();
+    QVERIFY(finished.wait(120000));
+    const qint64 run_ms = clock.elapsed();
+    QTest::qWait(300);  // a tick after the end-of-run redraw
+    ticker.stop();
+    std::size_t analysed = 0;
+    for (const auto& trial : window.document()->trials()) analysed += trial.analysis ? 1 : 0;
+    QCOMPARE(analysed, std::size_t{22});
+    qInfo(
+        "22 trials in %lld ms; longest event-loop stall while running: %lld ms, including "
+        "the redraw when the run ended: %lld ms",
+        run_ms, longestGapWhileRunning_ms, longestGapOverall_ms);
+    QVERIFY2(longestGapWhileRunning_ms < 50,
+             qPrintable(QStringLiteral("stalled %1 ms").arg(longestGapWhileRunning_ms)));
+  }
+
+  void aMalformedImportIsRefusedAndTheSessionStaysAsItWas() {
+    MainWindow window;
+    openSample(window);
+    const std::string before = puttkin::io::formatSession(window.document()->session());
+    QTemporaryDir folder;
+    const QString path = folder.filePath(QStringLiteral("broken_imu.txt"));
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("PacketCounter\tAcc_X\tAcc_Y\n1\t0.1\tabc\n");
+    file.close();
+    QVERIFY(!window.importRecording(path, false));
+    QVERIFY2(window.lastMessage().contains(QStringLiteral("broken_imu.txt")),
+             qPrintable(window.lastMessage()));
+    QCOMPARE(puttkin::io::formatSession(window.document()->session()), before);
+    QCOMPARE(window.document()->trialCount(), std::size_t{22});
+    QVERIFY(!window.isWindowModified());
+  }
+
+  void rendersANonBlankScreenshotOfTheWindowAndThe3dView() {
+    MainWindow window;
+    window.resize(1500, 950);
+    openSample(window);
+    window.sessionPanel()->setCurrentTrial(0);
+    window.setCheckedPipelines(
+        {QStringLiteral("standard"), QStringLiteral("partial"), QStringLiteral("proposed")});
+    QSignalSpy finished(&window, &MainWindow::runFinished);
+    window.runSelectedTrial();
+    QVERIFY(finished.wait(60000));
+    QTest::qWait(300);
+    const QImage view = window.putterView()->grabImage();
     QVERIFY(!view.isNull());
-    QDir().mkpath(PUTTKIN_SCREENSHOT_DIR);
+    QDir().mkpath(QStringLiteral(PUTTKIN_SCREENSHOT_DIR));
     QVERIFY(window.grab().save(QStringLiteral(PUTTKIN_SCREENSHOT_DIR "/main_window.png")));
-    // The 3D view shows a gradient background, the mat grid and the axes: far from blank.
+    QVERIFY(view.save(QStringLiteral(PUTTKIN_SCREENSHOT_DIR "/view3d.png")));
+    QVERIFY(window.export3dView(QStringLiteral(PUTTKIN_SCREENSHOT_DIR "/view3d_export.png")));
     QVERIFY2(greyLevelSpread(view) > 5.0, "the 3D view rendered a blank image");
+    QVERIFY2(greyLevelSpread(window.grab().toImage()) > 5.0, "the window rendered blank");
+  }
+
+  void exportsTheResultsAsTheBatchCommandWritesThem() {
+    MainWindow window;
+    openSample(window);
+    window.sessionPanel()->setCurrentTrial(1);
+    window.setCheckedPipelines({QStringLiteral("standard")});
+    QSignalSpy finished(&window, &MainWindow::runFinished);
+    window.runSelectedTrial();
+    QVERIFY(finished.wait(60000));
+    QTemporaryDir folder;
+    QVERIFY2(window.exportResults(folder.path()), qPrintable(window.lastMessage()));
+    for (const char* file : {"table.csv", "runtimes.csv", "trial_02/summary.json",
+                             "trial_02/standard/shaft.csv", "trial_02/standard/head.csv"}) {
+      QVERIFY2(QFileInfo::exists(folder.filePath(QString::fromLatin1(file))), file);
+    }
   }
 };
 
 int main(int argc, char** argv) {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  puttkin::ui::PutterView::setDefaultSurfaceFormat();
   QApplication application(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("Puttkin"));
+  QApplication::setApplicationName(QStringLiteral("Puttkin UI tests"));
   MainWindowTest test;
   return QTest::qExec(&test, argc, argv);
 }

@@ -1,23 +1,161 @@
 #pragma once
-// The workstation's main window: assembles the feature panels; computes nothing itself.
+// The workstation's main window: assembles the panels (session, 3D view with playback,
+// settings, putter model, plots, log) around one SessionDocument and one undo stack, and
+// runs the pipelines in the AnalysisRunner's worker thread. It computes nothing itself.
+//
+// Every user action is also a public method (menus and toolbar call them; the GUI tests drive
+// them the same way). Errors are shown in a message box naming file, line and reason, logged,
+// and leave the session as it was.
 
 #include <QMainWindow>
+#include <QString>
+#include <QStringList>
+
+#include <vector>
+
+#include "ui/session/session_document.h"
+
+class QAction;
+class QActionGroup;
+class QComboBox;
+class QLabel;
+class QMenu;
+class QPlainTextEdit;
+class QProgressBar;
+class QToolButton;
+class QUndoStack;
 
 namespace puttkin::ui {
 
+class AnalysisRunner;
+class ModelPanel;
+class PlaybackBar;
 class PutterView;
+class SessionPanel;
+class SessionPlots;
+class SettingsPanel;
+class TrialPlots;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
   explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
 
+  /// Opens a session file; false (message shown, session unchanged) when it cannot be read.
+  bool openSession(const QString& path);
+  bool openSampleSession();
+  void newSession();
+  /// Saves to the session's file (asks for one when it has none). False when not saved.
+  bool saveSession();
+  bool saveSessionAs(const QString& path);
+  /// Reads a recording, shows what it holds and where it would go, and adds it on accept
+  /// (undoable). With `askUser` false the dialog's suggestion is taken as accepted (for
+  /// drag-and-drop onto a selected trial, and tests). False when unreadable or declined.
+  bool importRecording(const QString& path, bool askUser = true);
+  /// Sets the session's static capture (after reading it) and recalibrates the model.
+  bool importStaticCapture(const QString& path);
+  /// Replaces the putter model by a model file (undoable).
+  bool importPutterModel(const QString& path);
+
+  /// Runs the checked pipelines on the selected trial / every trial, in the worker.
+  void runSelectedTrial();
+  void runAllTrials();
+  void cancelRun();
+  bool isRunning() const;
+
+  /// Per-trial folders (summary.json, trajectory CSVs) and table.csv / runtimes.csv of every
+  /// analysed trial, as `puttkin-cli batch` writes them.
+  bool exportResults(const QString& folder);
+  bool export3dView(const QString& pngPath);
+
+  /// The pipelines the Run actions run (checked in the Run menu).
+  QStringList checkedPipelines() const;
+  void setCheckedPipelines(const QStringList& pipelines);
+  /// The pipeline the 3D view poses the putter with.
+  void setShownPipeline(const QString& pipeline);
+
+  SessionDocument* document() const { return document_; }
+  QUndoStack* undoStack() const { return undoStack_; }
+  AnalysisRunner* runner() const { return runner_; }
   PutterView* putterView() const { return putterView_; }
+  PlaybackBar* playbackBar() const { return playbackBar_; }
+  TrialPlots* trialPlots() const { return trialPlots_; }
+  SessionPlots* sessionPlots() const { return sessionPlots_; }
+  SettingsPanel* settingsPanel() const { return settingsPanel_; }
+  ModelPanel* modelPanel() const { return modelPanel_; }
+  SessionPanel* sessionPanel() const { return sessionPanel_; }
+  /// The last error or notice shown to the user.
+  QString lastMessage() const { return lastMessage_; }
+  /// False: errors go to the log and lastMessage() only, no modal box (scripted use).
+  void setInteractive(bool interactive) { interactive_ = interactive; }
+
+ signals:
+  void runFinished(bool cancelled);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
  private:
-  void createMenus();
+  void createPanels();
+  void createActions();
+  void createMenusAndToolbar();
+  void connectDocument();
+  void restoreLayout();
+  void saveLayout();
+
+  void startRun(std::vector<std::size_t> trials);
+  void onTrialSelected(int trial);
+  void showTrial(int trial);
+  void refreshSessionPlots();
+  void updateTitle();
+  void updateActions();
+  void addRecentSession(const QString& path);
+  void rebuildRecentMenu();
+  /// False when the user cancels (unsaved changes kept).
+  bool maybeSave();
+  void log(const QString& text);
+  void showError(const QString& title, const QString& text);
+  /// Pushes an undoable edit of the session from `before` to the current state.
+  void pushSessionEdit(const QString& text, const SessionSnapshot& before);
+
+  SessionDocument* document_ = nullptr;
+  QUndoStack* undoStack_ = nullptr;
+  AnalysisRunner* runner_ = nullptr;
 
   PutterView* putterView_ = nullptr;
+  PlaybackBar* playbackBar_ = nullptr;
+  TrialPlots* trialPlots_ = nullptr;
+  SessionPlots* sessionPlots_ = nullptr;
+  SettingsPanel* settingsPanel_ = nullptr;
+  ModelPanel* modelPanel_ = nullptr;
+  SessionPanel* sessionPanel_ = nullptr;
+  QPlainTextEdit* logView_ = nullptr;
+  QProgressBar* progressBar_ = nullptr;
+  QLabel* progressLabel_ = nullptr;
+  QComboBox* shownPipelineBox_ = nullptr;
+
+  QAction* saveAction_ = nullptr;
+  QAction* runTrialAction_ = nullptr;
+  QAction* runAllAction_ = nullptr;
+  QAction* cancelAction_ = nullptr;
+  QAction* exportAction_ = nullptr;
+  QActionGroup* pipelineActions_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  QMenu* viewMenu_ = nullptr;
+
+  QString lastMessage_;
+  QString sessionFolderHint_;
+  bool interactive_ = true;
+  bool syncingPanels_ = false;  ///< the panels are being given the document's state
+  int shownTrial_ = -1;
+  int drawnTrial_ = -1;         ///< the trial the plots and the 3D view show
+  bool redrawPending_ = false;  ///< its results changed during a run: redraw at the end
+  std::size_t runTotal_ = 0;
+  std::size_t runDone_ = 0;
+  QByteArray defaultState_;
 };
 
 }  // namespace puttkin::ui

@@ -1,0 +1,92 @@
+#pragma once
+// The open session as the workstation holds it: the session file's content, the putter
+// model in use (calibrated from the session's static capture), the analysis settings, and
+// per trial its last results and whether they are stale (computed with other settings or
+// another model than the current ones). Data only: no widgets; every change emits a signal.
+
+#include <QObject>
+#include <QString>
+#include <QStringList>
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "core/analysis/trial_analysis.h"
+#include "core/io/session_file.h"
+#include "core/io/settings_file.h"
+#include "core/model/putter_model.h"
+
+namespace puttkin::ui {
+
+struct TrialState {
+  std::shared_ptr<const analysis::TrialAnalysis> analysis;  ///< null until run
+  bool stale = true;  ///< no result, or one computed with other settings or model
+  QString error;      ///< why the last run of this trial failed; empty after a success
+};
+
+/// What an undoable session edit restores: the session file's content and the trials' state.
+struct SessionSnapshot {
+  io::Session session;
+  std::vector<TrialState> trials;
+};
+
+class SessionDocument : public QObject {
+  Q_OBJECT
+ public:
+  explicit SessionDocument(QObject* parent = nullptr);
+
+  /// Reads `path` (the session, its model calibrated from its static capture when it has
+  /// one, its settings file when it names one) and replaces the document with it. Throws
+  /// (io::ReadError naming file and line, model::CalibrationError, std::invalid_argument)
+  /// and leaves the document unchanged when anything fails.
+  void open(const QString& path);
+  /// An empty session with the bundled putter model (`modelFile`).
+  void reset(const QString& modelFile);
+  /// Writes the session atomically to `path` (and the settings beside it as
+  /// "<name>.settings.json" when they differ from the defaults or the session already names
+  /// a settings file). Throws io::WriteError; the document stays modified then.
+  void saveAs(const QString& path);
+
+  const io::Session& session() const { return session_; }
+  QString filePath() const { return filePath_; }
+  QString displayName() const;
+  bool isModified() const { return modified_; }
+  const model::PutterModel& model() const { return model_; }
+  /// Notes from preparing the model (the calibration residual, dropped markers).
+  const QStringList& modelNotes() const { return modelNotes_; }
+  const io::AnalysisSettings& settings() const { return settings_; }
+  const std::vector<TrialState>& trials() const { return trials_; }
+  std::size_t trialCount() const { return trials_.size(); }
+
+  void setSettings(const io::AnalysisSettings& settings);  ///< every trial becomes stale
+  void setModel(const model::PutterModel& model);          ///< every trial becomes stale
+  void setTrialResult(std::size_t trial, std::shared_ptr<const analysis::TrialAnalysis> result);
+  void setTrialError(std::size_t trial, const QString& error);
+
+  SessionSnapshot snapshot() const;
+  /// Replaces session and trial states (an undoable edit or its undo). Marks modified.
+  void restore(const SessionSnapshot& snapshot);
+  void setModified(bool modified);
+
+ signals:
+  void sessionReplaced();        ///< a new session was opened or created
+  void structureChanged();       ///< trials or files changed
+  void trialChanged(int trial);  ///< one trial's results or status changed
+  void settingsChanged();
+  void modelChanged();
+  void modifiedChanged(bool modified);
+
+ private:
+  void markAllStale();
+
+  io::Session session_;
+  QString filePath_;
+  model::PutterModel model_;
+  QStringList modelNotes_;
+  io::AnalysisSettings settings_;
+  std::vector<TrialState> trials_;
+  bool modified_ = false;
+};
+
+}  // namespace puttkin::ui
