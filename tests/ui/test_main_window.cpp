@@ -120,6 +120,15 @@ class MainWindowTest : public QObject {
     QVERIFY(window.putterView()->pathCount() >= 2);
     QCOMPARE(window.sessionPlots()->barSetCount(), 1);
 
+    // A phase-detection edit moves the drawn static window at once, before any re-run.
+    const double addressEnd_s = window.trialPlots()->shownPhases().staticBefore.end_s;
+    QVERIFY(
+        window.settingsPanel()->setNumber(QStringLiteral("estimation.phases.staticMargin_s"), 0.6));
+    QVERIFY(std::abs(window.trialPlots()->shownPhases().staticBefore.end_s - (addressEnd_s - 0.3)) <
+            0.015);
+    window.undoStack()->undo();
+    QCOMPARE(window.trialPlots()->shownPhases().staticBefore.end_s, addressEnd_s);
+
     // Another edit (the beta range) makes the result stale; undo brings the range back and
     // leaves the height bound as it was.
     QVERIFY(window.settingsPanel()->setNumber(QStringLiteral("estimation.bounds.beta_rad_s.upper"),

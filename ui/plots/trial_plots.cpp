@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <map>
 #include <set>
@@ -296,6 +297,7 @@ void TrialPlots::setAnalysis(std::shared_ptr<const analysis::TrialAnalysis> anal
     sensorCombo_->setCurrentIndex(std::max(0, sensorCombo_->findText(previous)));
   }
   contentStack_->setCurrentIndex(1);
+  detectPhases();
   // The whole trial first, so that the charts are drawn once, at their final range.
   if (!analysis_->input.imus.empty() && analysis_->input.imus.front().size() >= 2) {
     const std::vector<double>& time_s = analysis_->input.imus.front().time_s;
@@ -307,8 +309,33 @@ void TrialPlots::setAnalysis(std::shared_ptr<const analysis::TrialAnalysis> anal
 void TrialPlots::setSettings(const io::AnalysisSettings& settings) {
   settings_ = settings;
   if (!analysis_) return;
+  detectPhases();
   setBandContents();
+  const int sensor = sensorCombo_->currentIndex();
+  if (sensor >= 0 && static_cast<std::size_t>(sensor) < analysis_->input.imus.size()) {
+    setSignalContents(analysis_->input.imus[static_cast<std::size_t>(sensor)]);
+  }
   drawPage(pages_[static_cast<std::size_t>(std::max(0, tabs_->currentIndex()))]);
+}
+
+void TrialPlots::detectPhases() {
+  // Cheap (a few ms): the phases the current phase-detection settings find, shown at once,
+  // before any re-run. A recording they cannot segment keeps the run's phases, and says so.
+  livePhases_.reset();
+  phaseProblem_.clear();
+  const estimation::EstimationInput& input = analysis_->input;
+  if (input.imus.size() < 2) return;
+  try {
+    livePhases_ =
+        estimation::segmentPhases(input.imus[0], input.imus[1], settings_.estimation.phases);
+  } catch (const std::exception& error) {  // PhaseError, or settings segmentPhases refuses
+    phaseProblem_ = QString::fromStdString(error.what());
+  }
+  updateTitles();
+}
+
+const estimation::PhaseSegmentation& TrialPlots::shownPhases() const {
+  return livePhases_ ? *livePhases_ : analysis_->input.phases;
 }
 
 void TrialPlots::setCursorTime(double time_s) {
@@ -378,9 +405,13 @@ void TrialPlots::updateTitles() {
   const QString sensor = QString::fromStdString(selectedSensor());
   for (const Page& page : pages_) {
     // The signals are the sensor's own, in no frame but its own.
-    const QString title = page.name == kSignalsTab
-                              ? QStringLiteral("%1 · %2 (sensor frame)").arg(trial, sensor)
-                              : QStringLiteral("%1 · %2 · %3").arg(trial, sensor, frame);
+    QString title = page.name == kSignalsTab
+                        ? QStringLiteral("%1 · %2 (sensor frame)").arg(trial, sensor)
+                        : QStringLiteral("%1 · %2 · %3").arg(trial, sensor, frame);
+    if (!phaseProblem_.isEmpty()) {
+      title +=
+          tr(" · phases of the last run: the current settings find none (%1)").arg(phaseProblem_);
+    }
     page.views.front()->chart()->setTitle(title);
   }
 }
@@ -521,7 +552,7 @@ void TrialPlots::drawPage(const Page& page) const {
 }
 
 void TrialPlots::setBandContents() {
-  const estimation::PhaseSegmentation& phases = analysis_->input.phases;
+  const estimation::PhaseSegmentation& phases = shownPhases();
 
   ChartContent height;
   height.curves = cache_->heightCurves;
@@ -557,7 +588,7 @@ void TrialPlots::setBandContents() {
 
 void TrialPlots::setSignalContents(const ImuRecording& imu) {
   const char* const axisNames[3] = {"x", "y", "z"};
-  const estimation::PhaseSegmentation& phases = analysis_->input.phases;
+  const estimation::PhaseSegmentation& phases = shownPhases();
   const std::vector<bool> allValid;
   const auto drawOne = [&](ChartView* view, const Eigen::MatrixX3d& values, double scale,
                            bool present) {

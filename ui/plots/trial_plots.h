@@ -18,6 +18,7 @@
 #include <QtCharts/QChartGlobal>
 
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -62,6 +63,9 @@ class TrialPlots : public QWidget {
   int seriesCount(const QString& tabName) const;
   /// "Position", "Height", "Speed", "Orientation error", "Signals".
   QStringList tabNames() const;
+  /// The phases drawn: those the current phase-detection settings find on the trial (updated
+  /// at once when they change), else the last run's. Requires an analysis.
+  const estimation::PhaseSegmentation& shownPhases() const;
 
  signals:
   /// The user put the time cursor at time_s (IMU clock, s) on one of the charts.
@@ -102,6 +106,9 @@ class TrialPlots : public QWidget {
   static std::vector<std::pair<QtCharts::QXYSeries*, const QVector<QPointF>*>> prepareChart(
       ChartView* view, const ChartContent& content);
   void updateTitles();
+  /// Re-detects the phases with the current settings into livePhases_.
+  void detectPhases();
+
   std::string selectedSensor() const;
   /// Whether the estimates are shown validated, in the lab frame, with the reference.
   bool showsLabFrame() const;
@@ -120,6 +127,8 @@ class TrialPlots : public QWidget {
   ChartView* accView_ = nullptr;
 
   std::shared_ptr<const analysis::TrialAnalysis> analysis_;
+  std::optional<estimation::PhaseSegmentation> livePhases_;
+  QString phaseProblem_;  ///< why the current settings find no phases (empty when they do)
   io::AnalysisSettings settings_;
   double cursorTime_s_;  ///< NaN: no cursor
   std::unique_ptr<Cache> cache_;
