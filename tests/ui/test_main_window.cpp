@@ -238,6 +238,10 @@ class MainWindowTest : public QObject {
     QVERIFY(window.grab().save(QStringLiteral(PUTTKIN_SCREENSHOT_DIR "/main_window.png")));
     QVERIFY(view.save(QStringLiteral(PUTTKIN_SCREENSHOT_DIR "/view3d.png")));
     QVERIFY(window.export3dView(QStringLiteral(PUTTKIN_SCREENSHOT_DIR "/view3d_export.png")));
+    QVERIFY(window.trialPlots()->exportCurrentChart(
+        QStringLiteral(PUTTKIN_SCREENSHOT_DIR "/trial_plot.svg")));
+    QVERIFY(window.sessionPlots()->exportChart(
+        QStringLiteral(PUTTKIN_SCREENSHOT_DIR "/session_plot.png")));
     QVERIFY2(greyLevelSpread(view) > 5.0, "the 3D view rendered a blank image");
     QVERIFY2(greyLevelSpread(window.grab().toImage()) > 5.0, "the window rendered blank");
   }

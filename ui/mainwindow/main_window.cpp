@@ -739,7 +739,7 @@ void MainWindow::showTrial(int trial) {
       for (std::size_t s = 0; s < reference.size(); ++s) {
         scene.paths.push_back(
             {tr("reference %1").arg(QString::fromStdString(document_->model().sensors.at(s).name)),
-             QColor(20, 20, 20), reference[s]});
+             QColor(240, 240, 240), reference[s]});  // light on the dark background
       }
       if (!reference.empty()) scene.ghostFrom = reference[0];
     }
