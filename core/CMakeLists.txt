@@ -5,6 +5,8 @@ add_library(puttkin_core STATIC
   analysis/session_analysis.h
   analysis/session_table.cpp
   analysis/session_table.h
+  analysis/stroke_metrics.cpp
+  analysis/stroke_metrics.h
   analysis/trial_analysis.cpp
   analysis/trial_analysis.h
   analysis/trial_files.cpp

@@ -1,0 +1,514 @@
+#include "core/analysis/stroke_metrics.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace puttkin::analysis {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = 180.0 / kPi;
+
+[[noreturn]] void refuse(const std::string& reason) {
+  throw std::invalid_argument("stroke metrics: " + reason);
+}
+
+std::string seconds(double t_s) {
+  std::ostringstream text;
+  text.precision(3);
+  text << std::fixed << t_s << " s";
+  return text.str();
+}
+
+// Rotation vector of a rotation matrix (axis times angle).
+Eigen::Vector3d logOf(const Eigen::Matrix3d& rotation) {
+  const Eigen::AngleAxisd angleAxis(rotation);
+  return angleAxis.angle() * angleAxis.axis();
+}
+
+Eigen::Matrix3d expOf(const Eigen::Vector3d& vector_rad) {
+  const double angle = vector_rad.norm();
+  if (angle < 1e-300) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(angle, vector_rad / angle).toRotationMatrix();
+}
+
+void checkShape(const Trajectory& trajectory, const char* name) {
+  const std::size_t n = trajectory.size();
+  const auto rows = static_cast<Eigen::Index>(n);
+  if (trajectory.orientation.size() != n || trajectory.position_m.rows() != rows ||
+      trajectory.velocity_m_s.rows() != rows ||
+      !(trajectory.valid.empty() || trajectory.valid.size() == n)) {
+    refuse(std::string("the ") + name + " trajectory has " + std::to_string(n) +
+           " times but not one orientation, position, velocity (and validity flag) per time");
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!std::isfinite(trajectory.time_s[k]) ||
+        (k > 0 && !(trajectory.time_s[k] > trajectory.time_s[k - 1]))) {
+      refuse(std::string("the ") + name +
+             " trajectory's times are not finite and increasing at sample " + std::to_string(k));
+    }
+  }
+}
+
+// The head centre and the two sensors' orientations of every sample, with the head centre's
+// velocity from the head sensor's velocity and the angular velocity of its orientation.
+struct Kinematics {
+  const std::vector<double>& time_s;
+  std::vector<bool> usable;                 // valid and finite in both trajectories
+  std::vector<Eigen::Matrix3d> head;        // head sensor to frame
+  std::vector<Eigen::Matrix3d> shaft;       // shaft sensor to frame
+  std::vector<Eigen::Vector3d> centre_m;    // head centre position
+  std::vector<Eigen::Vector3d> centre_m_s;  // head centre velocity
+
+  explicit Kinematics(const std::vector<double>& times) : time_s(times) {}
+  std::size_t size() const { return time_s.size(); }
+
+  void require(std::size_t k, const char* what) const {
+    if (!usable[k]) {
+      refuse("no valid, finite pose at sample " + std::to_string(k) + " (" + seconds(time_s[k]) +
+             "), needed for " + what);
+    }
+  }
+};
+
+bool finiteRow(const Eigen::MatrixX3d& matrix, std::size_t k) {
+  return matrix.row(static_cast<Eigen::Index>(k)).allFinite();
+}
+
+bool finiteQuaternion(const Eigen::Quaterniond& q) {
+  return q.coeffs().allFinite() && q.norm() > 0.5;
+}
+
+// `contact` splits the samples: the angular velocity of a sample before it is taken from
+// samples before it only, and of one at or after it from those at or after it, so that the
+// ball contact's jump does not leak into the state just before it.
+Kinematics kinematicsOf(const Trajectory& head, const Trajectory& shaft,
+                        const StrokeGeometry& geometry, std::size_t contact) {
+  const std::size_t n = head.size();
+  Kinematics kinematics(head.time_s);
+  kinematics.usable.assign(n, false);
+  kinematics.head.assign(n, Eigen::Matrix3d::Identity());
+  kinematics.shaft.assign(n, Eigen::Matrix3d::Identity());
+  kinematics.centre_m.assign(n, Eigen::Vector3d::Zero());
+  kinematics.centre_m_s.assign(n, Eigen::Vector3d::Zero());
+  for (std::size_t k = 0; k < n; ++k) {
+    kinematics.usable[k] = head.isValid(k) && shaft.isValid(k) &&
+                           finiteQuaternion(head.orientation[k]) &&
+                           finiteQuaternion(shaft.orientation[k]) &&
+                           finiteRow(head.position_m, k) && finiteRow(head.velocity_m_s, k);
+    if (!kinematics.usable[k]) continue;
+    kinematics.head[k] = head.orientation[k].normalized().toRotationMatrix();
+    kinematics.shaft[k] = shaft.orientation[k].normalized().toRotationMatrix();
+    kinematics.centre_m[k] = head.position_m.row(static_cast<Eigen::Index>(k)).transpose() +
+                             kinematics.head[k] * geometry.headCentre_head_m;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!kinematics.usable[k]) continue;
+    const std::size_t low = k < contact ? 0 : contact;
+    const std::size_t high = k < contact ? contact - 1 : n - 1;
+    std::size_t before = k > low && kinematics.usable[k - 1] ? k - 1 : k;
+    std::size_t after = k < high && kinematics.usable[k + 1] ? k + 1 : k;
+    Eigen::Vector3d rate_rad_s = Eigen::Vector3d::Zero();
+    if (after != before) {
+      // R_after = exp(w dt) R_before for w in the trajectory's frame.
+      rate_rad_s = logOf(kinematics.head[after] * kinematics.head[before].transpose()) /
+                   (kinematics.time_s[after] - kinematics.time_s[before]);
+    }
+    kinematics.centre_m_s[k] = head.velocity_m_s.row(static_cast<Eigen::Index>(k)).transpose() +
+                               rate_rad_s.cross(kinematics.head[k] * geometry.headCentre_head_m);
+  }
+  return kinematics;
+}
+
+// The last sample at or before t_s (0 when t_s precedes them all).
+std::size_t sampleAtOrBefore(const std::vector<double>& time_s, double t_s) {
+  const auto after = std::upper_bound(time_s.begin(), time_s.end(), t_s);
+  return after == time_s.begin() ? 0 : static_cast<std::size_t>(after - time_s.begin()) - 1;
+}
+
+std::size_t nearestSample(const std::vector<double>& time_s, double t_s) {
+  const std::size_t k = sampleAtOrBefore(time_s, t_s);
+  if (k + 1 < time_s.size() && time_s[k + 1] - t_s < t_s - time_s[k]) return k + 1;
+  return k;
+}
+
+// The head's pose and the head centre's position at t_s, interpolated between the samples
+// around it (linear for the position, slerp for the orientations).
+struct State {
+  Eigen::Matrix3d head = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d shaft = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d centre_m = Eigen::Vector3d::Zero();
+};
+
+State interpolate(const Kinematics& kinematics, double t_s, const char* what) {
+  std::size_t k = sampleAtOrBefore(kinematics.time_s, t_s);
+  if (k + 1 >= kinematics.size()) k = kinematics.size() - 2;
+  kinematics.require(k, what);
+  kinematics.require(k + 1, what);
+  const double u = std::clamp(
+      (t_s - kinematics.time_s[k]) / (kinematics.time_s[k + 1] - kinematics.time_s[k]), 0.0, 1.0);
+  State state;
+  state.centre_m = (1.0 - u) * kinematics.centre_m[k] + u * kinematics.centre_m[k + 1];
+  state.head = Eigen::Quaterniond(kinematics.head[k])
+                   .slerp(u, Eigen::Quaterniond(kinematics.head[k + 1]))
+                   .toRotationMatrix();
+  state.shaft = Eigen::Quaterniond(kinematics.shaft[k])
+                    .slerp(u, Eigen::Quaterniond(kinematics.shaft[k + 1]))
+                    .toRotationMatrix();
+  return state;
+}
+
+// Time at which `speed` crosses `level` between samples a and b (linear interpolation).
+double crossing(const Kinematics& kinematics, const std::vector<double>& speed, std::size_t a,
+                std::size_t b, double level) {
+  const double fraction = std::clamp((level - speed[a]) / (speed[b] - speed[a]), 0.0, 1.0);
+  return kinematics.time_s[a] + fraction * (kinematics.time_s[b] - kinematics.time_s[a]);
+}
+
+// Mean head-centre velocity over a static window (the reference the head speed is measured
+// from, so that an estimate's slow velocity drift does not read as motion).
+Eigen::Vector3d restVelocity(const Kinematics& kinematics, const estimation::SampleRange& window,
+                             const char* name) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int count = 0;
+  for (std::size_t k = 0; k < kinematics.size(); ++k) {
+    const double t_s = kinematics.time_s[k];
+    if (t_s >= window.begin_s && t_s < window.end_s && kinematics.usable[k]) {
+      sum += kinematics.centre_m_s[k];
+      ++count;
+    }
+  }
+  if (count == 0) {
+    refuse(std::string("no valid sample in the static window ") + name + " (" +
+           seconds(window.begin_s) + " to " + seconds(window.end_s) + ")");
+  }
+  return sum / count;
+}
+
+std::vector<double> speedsFrom(const Kinematics& kinematics, const Eigen::Vector3d& rest_m_s) {
+  std::vector<double> speed(kinematics.size(), StrokeMetrics::kNaN);
+  for (std::size_t k = 0; k < kinematics.size(); ++k) {
+    if (kinematics.usable[k]) speed[k] = (kinematics.centre_m_s[k] - rest_m_s).norm();
+  }
+  return speed;
+}
+
+// Where the speed, rising from rest as the square of the time since its start (a smooth
+// start: zero velocity and acceleration), would be zero, from the times t_rest and t_moving at
+// which it crosses the two levels: sqrt(v) grows linearly.
+double extrapolateToRest(double t_rest, double t_moving, const StrokeMetricsSettings& settings) {
+  const double rootRest = std::sqrt(settings.restSpeed_m_s);
+  const double rootMoving = std::sqrt(settings.movingSpeed_m_s);
+  return t_rest - (t_moving - t_rest) * rootRest / (rootMoving - rootRest);
+}
+
+// The takeaway: walking back from the fastest backswing sample, the crossings of the moving
+// and the rest speed, extrapolated to zero speed.
+double findTakeaway(const Kinematics& kinematics, const std::vector<double>& speed,
+                    std::size_t first, std::size_t top, const StrokeMetricsSettings& settings) {
+  std::size_t peak = first;
+  for (std::size_t k = first; k <= top; ++k) {
+    kinematics.require(k, "the takeaway");
+    if (speed[k] > speed[peak]) peak = k;
+  }
+  if (!(speed[peak] >= settings.movingSpeed_m_s)) {
+    refuse("the head never moves faster than " + std::to_string(settings.movingSpeed_m_s) +
+           " m/s between the static window before and the top");
+  }
+  std::size_t k = peak;
+  while (k > first && speed[k] >= settings.restSpeed_m_s) --k;
+  if (speed[k] >= settings.restSpeed_m_s) {
+    refuse("the head does not rest below " + std::to_string(settings.restSpeed_m_s) +
+           " m/s before its takeaway (from " + seconds(kinematics.time_s[first]) + ")");
+  }
+  const double rest_s = crossing(kinematics, speed, k, k + 1, settings.restSpeed_m_s);
+  std::size_t m = k;
+  while (speed[m + 1] < settings.movingSpeed_m_s) ++m;
+  const double moving_s = crossing(kinematics, speed, m, m + 1, settings.movingSpeed_m_s);
+  return extrapolateToRest(rest_s, moving_s, settings);
+}
+
+// The finish: the takeaway mirrored, walking forward from the fastest sample after impact.
+double findFinish(const Kinematics& kinematics, const std::vector<double>& speed,
+                  std::size_t impact, std::size_t last, const StrokeMetricsSettings& settings) {
+  std::size_t peak = impact;
+  for (std::size_t k = impact; k <= last; ++k) {
+    kinematics.require(k, "the finish");
+    if (speed[k] > speed[peak]) peak = k;
+  }
+  if (!(speed[peak] >= settings.movingSpeed_m_s)) {
+    refuse("the head never moves faster than " + std::to_string(settings.movingSpeed_m_s) +
+           " m/s after the impact");
+  }
+  std::size_t k = peak;
+  while (k < last && speed[k] >= settings.restSpeed_m_s) ++k;
+  if (speed[k] >= settings.restSpeed_m_s) {
+    refuse("the head does not come to rest below " + std::to_string(settings.restSpeed_m_s) +
+           " m/s after the impact (up to " + seconds(kinematics.time_s[last]) + ")");
+  }
+  const double rest_s = crossing(kinematics, speed, k - 1, k, settings.restSpeed_m_s);
+  std::size_t m = k;
+  while (speed[m - 1] < settings.movingSpeed_m_s) --m;
+  const double moving_s = crossing(kinematics, speed, m - 1, m, settings.movingSpeed_m_s);
+  // The speed falls to rest as the square of the time left: the same extrapolation, forward.
+  return extrapolateToRest(rest_s, moving_s, settings);
+}
+
+// The horizontal frame of the address: the target line and its toe side.
+struct Ground {
+  Eigen::Vector3d target;   // unit, horizontal
+  Eigen::Vector3d toeSide;  // unit, horizontal, perpendicular to target, towards the toe
+  double yaw(const Eigen::Vector3d& v) const { return std::atan2(v.dot(toeSide), v.dot(target)); }
+};
+
+double elevation(const Eigen::Vector3d& unit) {
+  return std::asin(std::clamp(unit.z() / unit.norm(), -1.0, 1.0));
+}
+
+}  // namespace
+
+StrokeGeometry strokeGeometry(const model::PutterModel& model) {
+  model::requireValid(model);
+  const std::optional<std::size_t> head = model.findSensor("head");
+  const std::optional<std::size_t> shaft = model.findSensor("shaft");
+  if (!head) refuse("the putter model has no sensor named 'head'");
+  if (!shaft) refuse("the putter model has no sensor named 'shaft'");
+  const model::PutterFrames frames = model::forwardKinematics(model, model::zeroPose(model));
+  const Eigen::Isometry3d& headFrame = frames.links.back();
+  const Eigen::Isometry3d& headSensor = frames.sensors[*head];
+  const Eigen::Isometry3d& shaftSensor = frames.sensors[*shaft];
+  const Eigen::Matrix3d headFromWorld = headSensor.linear().transpose();
+
+  StrokeGeometry geometry;
+  geometry.headSensor = *head;
+  geometry.shaftSensor = *shaft;
+  geometry.faceNormal_head = headFromWorld * headFrame.linear().col(0);
+  geometry.heelToToe_head = headFromWorld * headFrame.linear().col(1);
+  geometry.soleUp_head = headFromWorld * headFrame.linear().col(2);
+  geometry.headCentre_head_m = headFromWorld * (headFrame.translation() - headSensor.translation());
+  Eigen::Vector3d shaftAxis = frames.links[model.sensors[*shaft].link].linear().col(2);
+  if (shaftAxis.dot(frames.links.front().translation() - headFrame.translation()) < 0.0) {
+    shaftAxis = -shaftAxis;
+  }
+  geometry.shaftUp_shaft = shaftSensor.linear().transpose() * shaftAxis;
+  return geometry;
+}
+
+StrokeMetrics computeStrokeMetrics(const model::PutterModel& model,
+                                   const estimation::PhaseSegmentation& phases,
+                                   const std::vector<Trajectory>& sensors,
+                                   const StrokeMetricsSettings& settings) {
+  if (!(settings.restSpeed_m_s > 0.0) || !(settings.movingSpeed_m_s > settings.restSpeed_m_s) ||
+      !std::isfinite(settings.movingSpeed_m_s)) {
+    refuse("the speeds need 0 < restSpeed_m_s < movingSpeed_m_s");
+  }
+  const StrokeGeometry geometry = strokeGeometry(model);
+  if (sensors.size() != model.sensors.size()) {
+    refuse(std::to_string(sensors.size()) + " trajectories for a model of " +
+           std::to_string(model.sensors.size()) + " sensors");
+  }
+  const Trajectory& head = sensors[geometry.headSensor];
+  const Trajectory& shaft = sensors[geometry.shaftSensor];
+  checkShape(head, "head");
+  checkShape(shaft, "shaft");
+  if (shaft.time_s != head.time_s) {
+    refuse("the shaft and head trajectories do not share their sample times");
+  }
+  const std::vector<double>& time_s = head.time_s;
+  if (time_s.size() < 8) refuse("the trajectories hold fewer than 8 samples");
+
+  // The phases, in order and within the trajectories.
+  const double first_s = time_s.front(), last_s = time_s.back();
+  const double events[] = {phases.staticBefore.begin_s, phases.staticBefore.end_s,
+                           phases.top.time_s,           phases.impact.time_s,
+                           phases.staticAfter.begin_s,  phases.staticAfter.end_s};
+  for (std::size_t i = 0; i < std::size(events); ++i) {
+    if (!std::isfinite(events[i]) || (i > 0 && !(events[i] >= events[i - 1]))) {
+      refuse("the phases are not finite and in order (static before, top, impact, static after)");
+    }
+  }
+  if (!(phases.top.time_s > phases.staticBefore.end_s) ||
+      !(phases.impact.time_s > phases.top.time_s)) {
+    refuse("the top must follow the static window before and precede the impact");
+  }
+  if (phases.staticBefore.begin_s < first_s - 1e-9 || phases.staticAfter.begin_s > last_s) {
+    refuse("the phases (" + seconds(phases.staticBefore.begin_s) + " to " +
+           seconds(phases.staticAfter.begin_s) + ") are not within the trajectories (" +
+           seconds(first_s) + " to " + seconds(last_s) + ")");
+  }
+
+  const std::size_t impact = nearestSample(time_s, phases.impact.time_s);
+  if (impact < 3) refuse("the impact is within three samples of the trajectories' start");
+  const Kinematics kinematics = kinematicsOf(head, shaft, geometry, impact);
+
+  const std::size_t beforeFirst = sampleAtOrBefore(time_s, phases.staticBefore.begin_s);
+  const std::size_t top = sampleAtOrBefore(time_s, phases.top.time_s);
+  const std::size_t afterLast =
+      std::max(impact, sampleAtOrBefore(time_s, phases.staticAfter.end_s - 1e-9));
+
+  StrokeMetrics metrics;
+  const std::vector<double> speedBefore =
+      speedsFrom(kinematics, restVelocity(kinematics, phases.staticBefore, "before the swing"));
+  const std::vector<double> speedAfter =
+      speedsFrom(kinematics, restVelocity(kinematics, phases.staticAfter, "after the swing"));
+  metrics.takeaway_s = findTakeaway(kinematics, speedBefore, beforeFirst, top, settings);
+  metrics.top_s = phases.top.time_s;
+  metrics.impact_s = phases.impact.time_s;
+  metrics.finish_s = findFinish(kinematics, speedAfter, impact, afterLast, settings);
+  if (!(metrics.takeaway_s < metrics.top_s) || !(metrics.finish_s > metrics.impact_s) ||
+      metrics.takeaway_s < first_s || metrics.finish_s > last_s) {
+    refuse("the takeaway (" + seconds(metrics.takeaway_s) + ") and the finish (" +
+           seconds(metrics.finish_s) + ") found from the head speed do not enclose the top (" +
+           seconds(metrics.top_s) + ") and the impact (" + seconds(metrics.impact_s) +
+           ") within the trajectories");
+  }
+
+  metrics.backswingTime_s = metrics.top_s - metrics.takeaway_s;
+  metrics.downswingTime_s = metrics.impact_s - metrics.top_s;
+  metrics.followThroughTime_s = metrics.finish_s - metrics.impact_s;
+  metrics.tempoRatio = metrics.backswingTime_s / metrics.downswingTime_s;
+
+  // Address: the state as the head leaves it.
+  const State address = interpolate(kinematics, metrics.takeaway_s, "the address");
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d faceAtAddress = address.head * geometry.faceNormal_head;
+  Ground ground;
+  ground.target = Eigen::Vector3d(faceAtAddress.x(), faceAtAddress.y(), 0.0);
+  if (ground.target.norm() < 0.5) {
+    refuse("the face normal at address is within 60 deg of the vertical: is z up?");
+  }
+  ground.target.normalize();
+  ground.toeSide = up.cross(ground.target);
+  if (ground.toeSide.dot(address.head * geometry.heelToToe_head) < 0.0) {
+    ground.toeSide = -ground.toeSide;
+  }
+  const auto shaftLean = [&](const Eigen::Matrix3d& shaftToFrame) {
+    const Eigen::Vector3d axis = shaftToFrame * geometry.shaftUp_shaft;
+    return std::atan2(axis.dot(ground.target), axis.dot(up));
+  };
+
+  // The top and the finish.
+  const State atTop = interpolate(kinematics, metrics.top_s, "the top");
+  const State atFinish = interpolate(kinematics, metrics.finish_s, "the finish");
+  metrics.backswingLength_m = -(atTop.centre_m - address.centre_m).dot(ground.target);
+  metrics.followThroughLength_m = (atFinish.centre_m - address.centre_m).dot(ground.target);
+  double highest_m = std::max({0.0, atTop.centre_m.z() - address.centre_m.z(),
+                               atFinish.centre_m.z() - address.centre_m.z()});
+  for (std::size_t k = 0; k < time_s.size(); ++k) {
+    if (time_s[k] < metrics.takeaway_s || time_s[k] > metrics.finish_s) continue;
+    kinematics.require(k, "the head height");
+    highest_m = std::max(highest_m, kinematics.centre_m[k].z() - address.centre_m.z());
+  }
+  metrics.maxHeadHeight_m = highest_m;
+  metrics.faceRotationTop_rad = ground.yaw(atTop.head * geometry.faceNormal_head);
+
+  // Impact: extrapolated from the samples before the contact's sample (the contact lies in
+  // that sample's interval; the samples before it are wholly before the ball). The velocity is
+  // extrapolated as a parabola through three samples (a line would add twice the curvature of
+  // the speed's approach to its peak, about 1 % of the speed), the orientations along their
+  // last rotation.
+  const std::size_t k1 = impact - 1, k2 = impact - 2, k3 = impact - 3;
+  for (std::size_t k : {k1, k2, k3}) kinematics.require(k, "the impact");
+  const double reach =
+      (metrics.impact_s - time_s[k1]) / (time_s[k1] - time_s[k2]);  // 1 on the IMU clock
+  const Eigen::Vector3d velocity_m_s =
+      0.5 * (reach + 1.0) * (reach + 2.0) * kinematics.centre_m_s[k1] -
+      reach * (reach + 2.0) * kinematics.centre_m_s[k2] +
+      0.5 * reach * (reach + 1.0) * kinematics.centre_m_s[k3];
+  const Eigen::Matrix3d headAtImpact =
+      expOf(reach * logOf(kinematics.head[k1] * kinematics.head[k2].transpose())) *
+      kinematics.head[k1];
+  const Eigen::Matrix3d shaftAtImpact =
+      expOf(reach * logOf(kinematics.shaft[k1] * kinematics.shaft[k2].transpose())) *
+      kinematics.shaft[k1];
+  const Eigen::Vector3d horizontal(velocity_m_s.x(), velocity_m_s.y(), 0.0);
+  const Eigen::Vector3d faceAtImpact = headAtImpact * geometry.faceNormal_head;
+  metrics.impactHeadSpeed_m_s = velocity_m_s.norm();
+  metrics.pathAngle_rad = ground.yaw(velocity_m_s);
+  metrics.riseAngle_rad = std::atan2(velocity_m_s.z(), horizontal.norm());
+  metrics.faceAngleImpact_rad = ground.yaw(faceAtImpact);
+  metrics.faceToPath_rad = metrics.faceAngleImpact_rad - metrics.pathAngle_rad;
+  metrics.loftChange_rad = elevation(faceAtImpact) - elevation(faceAtAddress);
+  metrics.lieChange_rad = elevation(headAtImpact * geometry.heelToToe_head) -
+                          elevation(address.head * geometry.heelToToe_head);
+  metrics.shaftLeanAddress_rad = shaftLean(address.shaft);
+  metrics.shaftLeanChange_rad = shaftLean(shaftAtImpact) - metrics.shaftLeanAddress_rad;
+  return metrics;
+}
+
+const std::vector<StrokeMetricField>& strokeMetricFields() {
+  static const std::vector<StrokeMetricField> fields = {
+      {"backswing_time_s", "Backswing time", "s", 1.0, &StrokeMetrics::backswingTime_s},
+      {"downswing_time_s", "Downswing time", "s", 1.0, &StrokeMetrics::downswingTime_s},
+      {"follow_through_time_s", "Follow-through time", "s", 1.0,
+       &StrokeMetrics::followThroughTime_s},
+      {"tempo_ratio", "Tempo ratio", "", 1.0, &StrokeMetrics::tempoRatio},
+      {"backswing_length_mm", "Backswing length", "mm", 1000.0, &StrokeMetrics::backswingLength_m},
+      {"follow_through_length_mm", "Follow-through length", "mm", 1000.0,
+       &StrokeMetrics::followThroughLength_m},
+      {"max_head_height_mm", "Maximum head height", "mm", 1000.0, &StrokeMetrics::maxHeadHeight_m},
+      {"head_speed_impact_m_s", "Head speed at impact", "m/s", 1.0,
+       &StrokeMetrics::impactHeadSpeed_m_s},
+      {"path_impact_deg", "Path at impact", "deg", kDeg, &StrokeMetrics::pathAngle_rad},
+      {"rise_angle_impact_deg", "Rise angle at impact", "deg", kDeg, &StrokeMetrics::riseAngle_rad},
+      {"face_angle_impact_deg", "Face angle at impact", "deg", kDeg,
+       &StrokeMetrics::faceAngleImpact_rad},
+      {"face_to_path_impact_deg", "Face to path at impact", "deg", kDeg,
+       &StrokeMetrics::faceToPath_rad},
+      {"loft_change_impact_deg", "Loft change at impact", "deg", kDeg,
+       &StrokeMetrics::loftChange_rad},
+      {"lie_change_impact_deg", "Lie change at impact", "deg", kDeg, &StrokeMetrics::lieChange_rad},
+      {"shaft_lean_address_deg", "Shaft lean at address", "deg", kDeg,
+       &StrokeMetrics::shaftLeanAddress_rad},
+      {"shaft_lean_change_impact_deg", "Shaft lean change at impact", "deg", kDeg,
+       &StrokeMetrics::shaftLeanChange_rad},
+      {"face_rotation_top_deg", "Face rotation at the top", "deg", kDeg,
+       &StrokeMetrics::faceRotationTop_rad},
+  };
+  return fields;
+}
+
+MetricStatistics metricStatistics(const std::vector<double>& values) {
+  MetricStatistics statistics;
+  double sum = 0.0;
+  for (double value : values) {
+    if (!std::isfinite(value)) continue;
+    if (statistics.count == 0) {
+      statistics.min = statistics.max = value;
+    } else {
+      statistics.min = std::min(statistics.min, value);
+      statistics.max = std::max(statistics.max, value);
+    }
+    sum += value;
+    ++statistics.count;
+  }
+  if (statistics.count == 0) return statistics;
+  statistics.mean = sum / static_cast<double>(statistics.count);
+  if (statistics.count < 2) return statistics;
+  double squares = 0.0;
+  for (double value : values) {
+    if (std::isfinite(value)) squares += (value - statistics.mean) * (value - statistics.mean);
+  }
+  statistics.standardDeviation = std::sqrt(squares / static_cast<double>(statistics.count - 1));
+  return statistics;
+}
+
+std::vector<MetricStatistics> strokeMetricStatistics(const std::vector<StrokeMetrics>& trials) {
+  std::vector<MetricStatistics> statistics;
+  for (const StrokeMetricField& field : strokeMetricFields()) {
+    std::vector<double> values;
+    values.reserve(trials.size());
+    for (const StrokeMetrics& trial : trials) values.push_back(field.si(trial));
+    statistics.push_back(metricStatistics(values));
+  }
+  return statistics;
+}
+
+}  // namespace puttkin::analysis
