@@ -441,10 +441,9 @@ void PutterView::rebuildLegend() {
   legend_->SetPosition2(0.3, height);
 }
 
-void PutterView::placeGrid() {
-  vtkBoundingBox bounds;
-  // With a posed putter, frame it and the trajectories posing it (and the ghost): a drifting
-  // pipeline's path can wander a metre off and would leave the putter a speck.
+void PutterView::addStrokeBounds(vtkBoundingBox& bounds) const {
+  // With a posed putter, the trajectories posing it and the ghost: a drifting pipeline's path
+  // can wander a metre off and would leave the putter a speck and the mat far from it.
   if (poseUsable_) {
     for (const std::optional<Trajectory>* trajectory : {&scene_.poseFrom, &scene_.ghostFrom}) {
       if (!trajectory->has_value()) continue;
@@ -452,9 +451,14 @@ void PutterView::placeGrid() {
         bounds.AddPoint(position_m.x(), position_m.y(), position_m.z());
       }
     }
-  } else {
-    for (const vtkSmartPointer<vtkActor>& actor : pathActors_) bounds.AddBounds(actor->GetBounds());
+    return;
   }
+  for (const vtkSmartPointer<vtkActor>& actor : pathActors_) bounds.AddBounds(actor->GetBounds());
+}
+
+void PutterView::placeGrid() {
+  vtkBoundingBox bounds;
+  addStrokeBounds(bounds);
   matCentre_m_ = Eigen::Vector3d::Zero();
   if (bounds.IsValid()) {
     // Marker lab frames put the mat wherever they like: lay it under the lowest point.
@@ -534,18 +538,7 @@ Eigen::Vector3d PutterView::faceOnDirection() const {
 
 std::vector<double> PutterView::sceneBounds() const {
   vtkBoundingBox bounds;
-  // With a posed putter, frame it and the trajectories posing it (and the ghost): a drifting
-  // pipeline's path can wander a metre off and would leave the putter a speck.
-  if (poseUsable_) {
-    for (const std::optional<Trajectory>* trajectory : {&scene_.poseFrom, &scene_.ghostFrom}) {
-      if (!trajectory->has_value()) continue;
-      for (const Eigen::Vector3d& position_m : validPositions_m(**trajectory)) {
-        bounds.AddPoint(position_m.x(), position_m.y(), position_m.z());
-      }
-    }
-  } else {
-    for (const vtkSmartPointer<vtkActor>& actor : pathActors_) bounds.AddBounds(actor->GetBounds());
-  }
+  addStrokeBounds(bounds);
   for (const PutterActors* putter : {&putter_, &ghost_}) {
     if (putter->assembly && putter->assembly->GetVisibility()) {
       bounds.AddBounds(putter->assembly->GetBounds());

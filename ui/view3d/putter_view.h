@@ -26,6 +26,7 @@
 class QVTKOpenGLNativeWidget;
 class vtkActor;
 class vtkAssembly;
+class vtkBoundingBox;
 class vtkGenericOpenGLRenderWindow;
 class vtkImageData;
 class vtkLegendBoxActor;
@@ -125,6 +126,8 @@ class PutterView : public QWidget {
   void rebuildPaths();
   void rebuildLegend();
   void placeGrid();
+  /// The stroke the camera frames and the mat lies under, into `bounds`.
+  void addStrokeBounds(vtkBoundingBox& bounds) const;
   void applyMarkerColours();
   /// Puts the putter and ghost where the scene says at time_s_ (standing without a scene).
   void poseAtCurrentTime();
