@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/data/provenance.h"
+#include "core/data/trajectory.h"
 #include "core/io/read_error.h"
 
 namespace puttkin::test {
@@ -45,6 +46,18 @@ bool hasWarningContaining(const Recording& recording, const std::string& text) {
 /// Absolute path of a file under ../shared/data/external (set by CMake).
 inline std::filesystem::path externalData(const std::string& relative) {
   return std::filesystem::path(PUTTKIN_EXTERNAL_DATA_DIR) / relative;
+}
+
+/// A trajectory at rest at the origin: `samples` samples 0.01 s apart, identity orientation.
+inline Trajectory restingTrajectory(std::size_t samples) {
+  Trajectory trajectory;
+  for (std::size_t k = 0; k < samples; ++k) {
+    trajectory.time_s.push_back(0.01 * static_cast<double>(k));
+  }
+  trajectory.orientation.assign(samples, Eigen::Quaterniond::Identity());
+  trajectory.position_m.setZero(static_cast<Eigen::Index>(samples), 3);
+  trajectory.velocity_m_s.setZero(static_cast<Eigen::Index>(samples), 3);
+  return trajectory;
 }
 
 }  // namespace puttkin::test

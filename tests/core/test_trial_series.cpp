@@ -8,28 +8,19 @@
 #include <stdexcept>
 
 #include "core/analysis/trial_series.h"
+#include "tests/test_support.h"
 
 namespace puttkin::analysis {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-Trajectory resting(std::size_t samples) {
-  Trajectory trajectory;
-  for (std::size_t k = 0; k < samples; ++k)
-    trajectory.time_s.push_back(0.01 * static_cast<double>(k));
-  trajectory.orientation.assign(samples, Eigen::Quaterniond::Identity());
-  trajectory.position_m.setZero(static_cast<Eigen::Index>(samples), 3);
-  trajectory.velocity_m_s.setZero(static_cast<Eigen::Index>(samples), 3);
-  return trajectory;
-}
-
 estimation::SampleRange samples(std::size_t begin, std::size_t end) {
   return {begin, end, 0.01 * static_cast<double>(begin), 0.01 * static_cast<double>(end)};
 }
 
 TEST(TrialSeries, SpeedIsTheNormOfTheVelocity) {
-  Trajectory trajectory = resting(3);
+  Trajectory trajectory = test::restingTrajectory(3);
   trajectory.velocity_m_s.row(1) << 3.0, 0.0, 4.0;
   trajectory.velocity_m_s.row(2) << -1.0, 2.0, -2.0;
   const std::vector<double> speeds = speed_m_s(trajectory);
@@ -40,7 +31,7 @@ TEST(TrialSeries, SpeedIsTheNormOfTheVelocity) {
 }
 
 TEST(TrialSeries, SpeedIsNaNWhereTheSampleIsInvalidOrNotFinite) {
-  Trajectory trajectory = resting(3);
+  Trajectory trajectory = test::restingTrajectory(3);
   trajectory.velocity_m_s.row(0) << 1.0, 0.0, 0.0;
   trajectory.velocity_m_s.row(2) << 0.0, kNaN, 0.0;
   trajectory.valid = {false, true, true};
@@ -51,7 +42,7 @@ TEST(TrialSeries, SpeedIsNaNWhereTheSampleIsInvalidOrNotFinite) {
 }
 
 TEST(TrialSeries, AddressHeightIsTheMeanOfTheValidFiniteSamplesOfTheWindow) {
-  Trajectory trajectory = resting(6);
+  Trajectory trajectory = test::restingTrajectory(6);
   trajectory.position_m.col(2) << 1.0, 2.0, 9.0, kNaN, 4.0, 100.0;
   trajectory.valid = {true, true, false, true, true, true};
   // Window [0, 5): samples 0, 1 and 4 count; 2 is invalid, 3 not finite, 5 outside.
@@ -59,7 +50,7 @@ TEST(TrialSeries, AddressHeightIsTheMeanOfTheValidFiniteSamplesOfTheWindow) {
 }
 
 TEST(TrialSeries, HeightAboveAddressSubtractsTheAddressHeight) {
-  Trajectory trajectory = resting(5);
+  Trajectory trajectory = test::restingTrajectory(5);
   trajectory.position_m.col(0) << 5.0, 5.0, 5.0, 5.0, 5.0;  // only z matters
   trajectory.position_m.col(2) << 0.8, 1.2, 1.05, 1.0, kNaN;
   const std::vector<double> heights = heightAboveAddress_m(trajectory, samples(0, 2));
@@ -72,7 +63,7 @@ TEST(TrialSeries, HeightAboveAddressSubtractsTheAddressHeight) {
 }
 
 TEST(TrialSeries, HeightIsNaNEverywhereWhenTheAddressHasNoValidSample) {
-  Trajectory trajectory = resting(4);
+  Trajectory trajectory = test::restingTrajectory(4);
   trajectory.valid = {false, false, true, true};
   EXPECT_TRUE(std::isnan(addressHeight_m(trajectory, samples(0, 2))));
   for (double height_m : heightAboveAddress_m(trajectory, samples(0, 2)))
@@ -81,19 +72,19 @@ TEST(TrialSeries, HeightIsNaNEverywhereWhenTheAddressHasNoValidSample) {
 }
 
 TEST(TrialSeries, RejectsAnAddressOutsideTheTrajectory) {
-  const Trajectory trajectory = resting(4);
+  const Trajectory trajectory = test::restingTrajectory(4);
   EXPECT_THROW(addressHeight_m(trajectory, samples(2, 5)), std::invalid_argument);
   EXPECT_THROW(heightAboveAddress_m(trajectory, samples(3, 2)), std::invalid_argument);
 }
 
 TEST(TrialSeries, RejectsContainersThatDisagreeWithTheSamples) {
-  Trajectory trajectory = resting(4);
+  Trajectory trajectory = test::restingTrajectory(4);
   trajectory.velocity_m_s.setZero(3, 3);
   EXPECT_THROW(speed_m_s(trajectory), std::invalid_argument);
-  trajectory = resting(4);
+  trajectory = test::restingTrajectory(4);
   trajectory.position_m.setZero(5, 3);
   EXPECT_THROW(addressHeight_m(trajectory, samples(0, 1)), std::invalid_argument);
-  trajectory = resting(4);
+  trajectory = test::restingTrajectory(4);
   trajectory.valid = {true, true};
   EXPECT_THROW(speed_m_s(trajectory), std::invalid_argument);
   EXPECT_THROW(heightAboveAddress_m(trajectory, samples(0, 1)), std::invalid_argument);

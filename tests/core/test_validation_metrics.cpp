@@ -6,21 +6,12 @@
 #include <limits>
 
 #include "core/validation/metrics.h"
+#include "tests/test_support.h"
 
 namespace puttkin::validation {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-Trajectory still(std::size_t samples) {
-  Trajectory trajectory;
-  for (std::size_t k = 0; k < samples; ++k)
-    trajectory.time_s.push_back(0.01 * static_cast<double>(k));
-  trajectory.orientation.assign(samples, Eigen::Quaterniond::Identity());
-  trajectory.position_m.setZero(static_cast<Eigen::Index>(samples), 3);
-  trajectory.velocity_m_s.setZero(static_cast<Eigen::Index>(samples), 3);
-  return trajectory;
-}
 
 // Four samples with errors chosen by hand:
 //   k  orientation          position (m)   velocity (m/s)   valid
@@ -29,7 +20,7 @@ Trajectory still(std::size_t samples) {
 //   2  0.5 rad about y      (1, 1, 1)      (1, 0, 0)        not in the reference
 //   3  0.3 rad about (1,1,1) (0, 0, 0.2)   (0, 0, 0.3)      both
 struct HandMade {
-  Trajectory reference = still(4), estimate = still(4);
+  Trajectory reference = test::restingTrajectory(4), estimate = test::restingTrajectory(4);
   HandMade() {
     const Eigen::Quaterniond base(
         Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.2, -1, 0.4).normalized()));
@@ -113,7 +104,7 @@ TEST(ValidationMetrics, InvalidEstimateSamplesAreNotCounted) {
 
 TEST(ValidationMetrics, RefusesMismatchedInputs) {
   const HandMade data;
-  EXPECT_THROW(errorSeries(data.reference, still(3)), std::invalid_argument);
+  EXPECT_THROW(errorSeries(data.reference, test::restingTrajectory(3)), std::invalid_argument);
   Trajectory shifted = data.estimate;
   shifted.time_s[2] += 0.005;  // another time base
   EXPECT_THROW(errorSeries(data.reference, shifted), std::invalid_argument);
