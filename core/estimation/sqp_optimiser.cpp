@@ -82,15 +82,21 @@ struct SolveState {
   }
 };
 
-double objectiveCallback(unsigned n, const double* x, double* gradient, void* data) {
-  auto* state = static_cast<SolveState*>(data);
+/// Evaluates the problem at `x`; a throwing evaluation stops the solve with its message.
+bool evaluateOrStop(SolveState* state, const double* x) {
   try {
     state->evaluateAt(x);
+    return true;
   } catch (const std::exception& error) {
     state->error = error.what();
     nlopt_force_stop(state->optimiser);
-    return std::numeric_limits<double>::quiet_NaN();
+    return false;
   }
+}
+
+double objectiveCallback(unsigned n, const double* x, double* gradient, void* data) {
+  auto* state = static_cast<SolveState*>(data);
+  if (!evaluateOrStop(state, x)) return std::numeric_limits<double>::quiet_NaN();
   const auto parameters = static_cast<unsigned>(state->parameterCount);
   double value = state->f;
   for (unsigned j = parameters; j < n; ++j) value += state->settings->violationPenalty * x[j];
@@ -106,11 +112,7 @@ double objectiveCallback(unsigned n, const double* x, double* gradient, void* da
 void constraintCallback(unsigned m, double* result, unsigned n, const double* x, double* gradient,
                         void* data) {
   auto* state = static_cast<SolveState*>(data);
-  try {
-    state->evaluateAt(x);
-  } catch (const std::exception& error) {
-    state->error = error.what();
-    nlopt_force_stop(state->optimiser);
+  if (!evaluateOrStop(state, x)) {
     std::fill(result, result + m, std::numeric_limits<double>::quiet_NaN());
     return;
   }
