@@ -37,7 +37,7 @@ TrialAnalysis analyzeSessionTrial(const io::Session& session, std::size_t trialI
   TrialRecordings recordings = readTrialRecordings(model, imuFiles, markerFile, readOptions);
   return analyzeTrial(trial.name, model, std::move(recordings.imus),
                       recordings.markers ? &*recordings.markers : nullptr, settings, pipelines,
-                      control);
+                      control, trial.phases);
 }
 
 }  // namespace puttkin::analysis

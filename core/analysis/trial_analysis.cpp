@@ -98,7 +98,8 @@ std::vector<std::string> alignOnSharedClock(std::vector<ImuRecording>& imus,
 TrialAnalysis analyzeTrial(const std::string& trialName, const model::PutterModel& model,
                            std::vector<ImuRecording> imus, const MarkerRecording* markers,
                            const io::AnalysisSettings& settings,
-                           const std::vector<std::string>& pipelines, const RunControl& control) {
+                           const std::vector<std::string>& pipelines, const RunControl& control,
+                           const estimation::PhaseOverride& phaseOverride) {
   if (imus.size() != model.sensors.size()) {
     throw std::invalid_argument("trial '" + trialName + "': " + std::to_string(imus.size()) +
                                 " IMU recordings for " + std::to_string(model.sensors.size()) +
@@ -111,6 +112,9 @@ TrialAnalysis analyzeTrial(const std::string& trialName, const model::PutterMode
   analysis.notes = alignOnSharedClock(imus, names);
   analysis.input =
       estimation::makeEstimationInput(model, std::move(imus), settings.estimation.phases);
+  analysis.input.phases =
+      estimation::applyPhaseOverride(analysis.input.phases, phaseOverride, analysis.input.imus[0]);
+  if (!phaseOverride.empty()) analysis.notes.push_back("phase boundaries set by hand");
   for (const std::string& name : pipelines) {
     if (control.cancelRequested()) break;
     analysis.pipelines.push_back(

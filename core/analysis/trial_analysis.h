@@ -38,14 +38,18 @@ std::vector<std::string> alignOnSharedClock(std::vector<ImuRecording>& imus,
                                             const std::vector<std::string>& names);
 
 /// Runs `pipelines` (names from estimation::pipelineNames()) on the trial, then validates
-/// each against `markers` when given. `imus` in model sensor order. Throws
+/// each against `markers` when given. `imus` in model sensor order. The phases are those
+/// detected with settings.estimation.phases, with the boundaries of `phaseOverride` moved
+/// by hand (estimation::applyPhaseOverride; the clock is the aligned recordings'). Throws
 /// std::invalid_argument for input that cannot be processed (sensor count, clocks, unknown
-/// pipeline, invalid settings) and estimation::PhaseError when the recordings hold no stroke;
-/// a pipeline that fails or is cancelled is a result with its status.
+/// pipeline, invalid settings, an override out of order) and estimation::PhaseError when
+/// the recordings hold no stroke; a pipeline that fails or is cancelled is a result with its
+/// status.
 TrialAnalysis analyzeTrial(const std::string& trialName, const model::PutterModel& model,
                            std::vector<ImuRecording> imus, const MarkerRecording* markers,
                            const io::AnalysisSettings& settings,
                            const std::vector<std::string>& pipelines,
-                           const RunControl& control = {});
+                           const RunControl& control = {},
+                           const estimation::PhaseOverride& phaseOverride = {});
 
 }  // namespace puttkin::analysis

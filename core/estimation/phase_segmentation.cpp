@@ -270,4 +270,132 @@ PhaseSegmentation segmentPhases(const ImuRecording& shaft, const ImuRecording& h
   return result;
 }
 
+bool PhaseOverride::empty() const {
+  return std::isnan(addressBegin_s) && std::isnan(swingBegin_s) && std::isnan(top_s) &&
+         std::isnan(impact_s) && std::isnan(swingEnd_s) && std::isnan(finishEnd_s);
+}
+
+const char* toString(PhaseBoundary boundary) {
+  switch (boundary) {
+    case PhaseBoundary::AddressBegin: return "address begin";
+    case PhaseBoundary::SwingBegin: return "swing begin";
+    case PhaseBoundary::Top: return "top";
+    case PhaseBoundary::Impact: return "impact";
+    case PhaseBoundary::SwingEnd: return "swing end";
+    case PhaseBoundary::FinishEnd: return "finish end";
+  }
+  return "?";
+}
+
+namespace {
+/// The field of `phaseOverride` (const or not) that holds `boundary`.
+template <typename Override>
+auto& overrideField(Override& phaseOverride, PhaseBoundary boundary) {
+  switch (boundary) {
+    case PhaseBoundary::AddressBegin: return phaseOverride.addressBegin_s;
+    case PhaseBoundary::SwingBegin: return phaseOverride.swingBegin_s;
+    case PhaseBoundary::Top: return phaseOverride.top_s;
+    case PhaseBoundary::Impact: return phaseOverride.impact_s;
+    case PhaseBoundary::SwingEnd: return phaseOverride.swingEnd_s;
+    case PhaseBoundary::FinishEnd: break;
+  }
+  return phaseOverride.finishEnd_s;
+}
+}  // namespace
+
+double& boundaryTime(PhaseOverride& phaseOverride, PhaseBoundary boundary) {
+  return overrideField(phaseOverride, boundary);
+}
+
+double boundaryTime(const PhaseOverride& phaseOverride, PhaseBoundary boundary) {
+  return overrideField(phaseOverride, boundary);
+}
+
+double boundaryTime(const PhaseSegmentation& phases, PhaseBoundary boundary) {
+  switch (boundary) {
+    case PhaseBoundary::AddressBegin: return phases.staticBefore.begin_s;
+    case PhaseBoundary::SwingBegin: return phases.swing.begin_s;
+    case PhaseBoundary::Top: return phases.top.time_s;
+    case PhaseBoundary::Impact: return phases.impact.time_s;
+    case PhaseBoundary::SwingEnd: return phases.swing.end_s;
+    case PhaseBoundary::FinishEnd: break;
+  }
+  return phases.staticAfter.end_s;
+}
+
+PhaseSegmentation applyPhaseOverride(const PhaseSegmentation& detected,
+                                     const PhaseOverride& phaseOverride,
+                                     const ImuRecording& clock) {
+  if (phaseOverride.empty()) return detected;
+  const std::size_t count = clock.size();
+  if (count < 2 || clock.time_s.size() != count || !(clock.rate_hz > 0.0)) {
+    throw std::invalid_argument("phase override: the recording has no usable clock");
+  }
+  const Clock times(clock);
+  const double period_s = 1.0 / clock.rate_hz;
+  // The sample nearest to time_s; a range edge may also lie one past the last sample.
+  const auto nearestSample = [&](PhaseBoundary boundary, std::size_t last) {
+    const double time_s = boundaryTime(phaseOverride, boundary);
+    if (!std::isfinite(time_s) || time_s < times.at(0) - 0.5 * period_s ||
+        time_s > times.at(last) + 0.5 * period_s) {
+      throw std::invalid_argument("phase override: " + std::string(toString(boundary)) + " at " +
+                                  formatShort(time_s) + " s lies outside the recording (" +
+                                  formatShort(times.at(0)) + " to " + formatShort(times.at(last)) +
+                                  " s)");
+    }
+    const auto after = std::lower_bound(clock.time_s.begin(), clock.time_s.end(), time_s);
+    std::size_t k = static_cast<std::size_t>(after - clock.time_s.begin());
+    if (k > 0 && (k == count || time_s - clock.time_s[k - 1] < clock.time_s[k] - time_s)) --k;
+    if (k == count - 1 && last == count && time_s - clock.time_s[k] > 0.5 * period_s) k = count;
+    return k;
+  };
+  const auto isSet = [&](PhaseBoundary boundary) {
+    return !std::isnan(boundaryTime(phaseOverride, boundary));
+  };
+
+  PhaseSegmentation phases = detected;
+  std::size_t addressBegin = detected.staticBefore.begin;
+  std::size_t swingBegin = detected.swing.begin;
+  std::size_t swingEnd = detected.swing.end;
+  std::size_t finishEnd = detected.staticAfter.end;
+  if (isSet(PhaseBoundary::AddressBegin)) {
+    addressBegin = nearestSample(PhaseBoundary::AddressBegin, count - 1);
+  }
+  if (isSet(PhaseBoundary::SwingBegin))
+    swingBegin = nearestSample(PhaseBoundary::SwingBegin, count);
+  if (isSet(PhaseBoundary::SwingEnd)) swingEnd = nearestSample(PhaseBoundary::SwingEnd, count);
+  if (isSet(PhaseBoundary::FinishEnd)) finishEnd = nearestSample(PhaseBoundary::FinishEnd, count);
+  if (isSet(PhaseBoundary::Top)) {
+    phases.top = {nearestSample(PhaseBoundary::Top, count - 1), phaseOverride.top_s};
+  }
+  if (isSet(PhaseBoundary::Impact)) {
+    const std::size_t impact = nearestSample(PhaseBoundary::Impact, count - 1);
+    phases.impact = {impact, times.at(impact)};
+  }
+  if (swingBegin < addressBegin + 2) {
+    throw std::invalid_argument(
+        "phase override: the address window must keep two samples or more (swing begin at " +
+        formatShort(times.at(swingBegin)) + " s, address begin at " +
+        formatShort(times.at(addressBegin)) + " s)");
+  }
+  if (finishEnd < swingEnd + 2) {
+    throw std::invalid_argument(
+        "phase override: the finish window must keep two samples or more (swing end at " +
+        formatShort(times.at(swingEnd)) + " s, finish end at " + formatShort(times.at(finishEnd)) +
+        " s)");
+  }
+  if (!(times.at(swingBegin) < phases.top.time_s && phases.top.time_s < phases.impact.time_s &&
+        phases.impact.sample < swingEnd)) {
+    throw std::invalid_argument(
+        "phase override: the boundaries must come in the order swing begin < top < impact < "
+        "swing end (here " +
+        formatShort(times.at(swingBegin)) + ", " + formatShort(phases.top.time_s) + ", " +
+        formatShort(phases.impact.time_s) + ", " + formatShort(times.at(swingEnd)) + " s)");
+  }
+  phases.staticBefore = times.range(addressBegin, swingBegin);
+  phases.swing = times.range(swingBegin, swingEnd);
+  phases.staticAfter = times.range(swingEnd, finishEnd);
+  return phases;
+}
+
 }  // namespace puttkin::estimation

@@ -34,6 +34,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -130,5 +131,47 @@ class PhaseError : public std::runtime_error {
 /// recordings hold no stroke as described above.
 PhaseSegmentation segmentPhases(const ImuRecording& shaft, const ImuRecording& head,
                                 const PhaseSegmentationSettings& settings = {});
+
+/// Phase boundaries a person set by hand (the workstation's drag of a boundary, or a
+/// session file's "phases" of a trial), times on the IMU clock, s. NaN keeps the detected
+/// boundary. The boundaries, in the order they must come:
+///   addressBegin_s  staticBefore.begin
+///   swingBegin_s    staticBefore.end = swing.begin (the takeaway side of the address window)
+///   top_s           top of the backswing
+///   impact_s        ball contact
+///   swingEnd_s      swing.end = staticAfter.begin
+///   finishEnd_s     staticAfter.end
+struct PhaseOverride {
+  double addressBegin_s = std::numeric_limits<double>::quiet_NaN();
+  double swingBegin_s = std::numeric_limits<double>::quiet_NaN();
+  double top_s = std::numeric_limits<double>::quiet_NaN();
+  double impact_s = std::numeric_limits<double>::quiet_NaN();
+  double swingEnd_s = std::numeric_limits<double>::quiet_NaN();
+  double finishEnd_s = std::numeric_limits<double>::quiet_NaN();
+
+  /// True when no boundary is set.
+  bool empty() const;
+};
+
+/// Which boundary of a PhaseOverride, in time order.
+enum class PhaseBoundary { AddressBegin, SwingBegin, Top, Impact, SwingEnd, FinishEnd };
+/// "address begin", "swing begin", "top", "impact", "swing end", "finish end".
+const char* toString(PhaseBoundary boundary);
+/// The boundary's field of `phaseOverride` (NaN when it is not set).
+double& boundaryTime(PhaseOverride& phaseOverride, PhaseBoundary boundary);
+double boundaryTime(const PhaseOverride& phaseOverride, PhaseBoundary boundary);
+/// The boundary's time in `phases`, s.
+double boundaryTime(const PhaseSegmentation& phases, PhaseBoundary boundary);
+
+/// `detected` with the boundaries set in `phaseOverride` moved to the samples of `clock`
+/// (the recording the phases were segmented on) nearest to their times. A range boundary
+/// moves to the nearest sample edge; the top keeps its time as given (it is interpolated
+/// when detected) with the nearest sample; the impact takes its sample's time. The swing
+/// axis stays the detected one. Throws std::invalid_argument naming the boundary when a time
+/// is not finite (infinity) or outside the recording, or the boundaries are then out of
+/// order: each static window must keep two samples or more, and staticBefore.end < top <
+/// impact < staticAfter.begin.
+PhaseSegmentation applyPhaseOverride(const PhaseSegmentation& detected,
+                                     const PhaseOverride& phaseOverride, const ImuRecording& clock);
 
 }  // namespace puttkin::estimation

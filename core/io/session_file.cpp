@@ -2,6 +2,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <utility>
+
 #include "core/io/atomic_file.h"
 #include "core/io/read_error.h"
 #include "core/io/text.h"
@@ -21,6 +26,34 @@ std::string requireString(const Json& object, const std::string& key, const std:
   }
   if (!it->is_string()) throw ReadError::atLine(file, 0, where + key + ": expected a string");
   return it->get<std::string>();
+}
+
+/// The keys of a trial's "phases" object, in time order.
+constexpr std::pair<const char*, estimation::PhaseBoundary> kPhaseKeys[] = {
+    {"address_begin_s", estimation::PhaseBoundary::AddressBegin},
+    {"swing_begin_s", estimation::PhaseBoundary::SwingBegin},
+    {"top_s", estimation::PhaseBoundary::Top},
+    {"impact_s", estimation::PhaseBoundary::Impact},
+    {"swing_end_s", estimation::PhaseBoundary::SwingEnd},
+    {"finish_end_s", estimation::PhaseBoundary::FinishEnd},
+};
+
+estimation::PhaseOverride parsePhaseOverride(const Json& phases, const std::string& where,
+                                             const std::string& file) {
+  if (!phases.is_object()) throw ReadError::atLine(file, 0, where + "phases: expected an object");
+  estimation::PhaseOverride parsed;
+  for (const auto& [key, value] : phases.items()) {
+    const auto known = std::find_if(std::begin(kPhaseKeys), std::end(kPhaseKeys),
+                                    [&](const auto& entry) { return key == entry.first; });
+    if (known == std::end(kPhaseKeys)) {
+      throw ReadError::atLine(file, 0, where + "phases." + key + ": unknown boundary");
+    }
+    if (!value.is_number()) {
+      throw ReadError::atLine(file, 0, where + "phases." + key + ": expected a number (s)");
+    }
+    estimation::boundaryTime(parsed, known->second) = value.get<double>();
+  }
+  return parsed;
 }
 
 std::string relativeTo(const std::filesystem::path& path, const std::filesystem::path& folder) {
@@ -75,6 +108,9 @@ Session parseSession(std::string_view text, const std::string& fileName) {
     }
     trial.markerFile = requireString(entry, "markers", where, fileName, false);
     trial.truthFile = requireString(entry, "truth", where, fileName, false);
+    if (const auto phases = entry.find("phases"); phases != entry.end()) {
+      trial.phases = parsePhaseOverride(*phases, where, fileName);
+    }
     session.trials.push_back(std::move(trial));
   }
   return session;
@@ -106,6 +142,10 @@ std::string formatSession(const Session& session) {
     }
     if (!trial.markerFile.empty()) entry["markers"] = relativeTo(trial.markerFile, session.folder);
     if (!trial.truthFile.empty()) entry["truth"] = relativeTo(trial.truthFile, session.folder);
+    for (const auto& [key, boundary] : kPhaseKeys) {
+      const double time_s = estimation::boundaryTime(trial.phases, boundary);
+      if (!std::isnan(time_s)) entry["phases"][key] = time_s;
+    }
     json["trials"].push_back(entry);
   }
   return json.dump(2) + "\n";

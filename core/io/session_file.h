@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/estimation/phase_segmentation.h"
+
 namespace puttkin::io {
 
 struct SessionTrial {
@@ -15,6 +17,8 @@ struct SessionTrial {
   std::map<std::string, std::filesystem::path> imuFiles;  ///< model sensor name -> file
   std::filesystem::path markerFile;  ///< empty when the trial has no marker recording
   std::filesystem::path truthFile;   ///< simulated sessions only (truth.json)
+  /// Phase boundaries set by hand (IMU clock, s), applied over the detected ones.
+  estimation::PhaseOverride phases;
 };
 
 struct Session {

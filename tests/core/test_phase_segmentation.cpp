@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <string>
 
 #include "core/model/putter_model_json.h"
@@ -186,6 +187,64 @@ TEST(PhaseSegmentation, RejectsMisalignedRecordingsAndSettingsOutOfRange) {
   settings = {};
   settings.impactOnsetFraction = 0.0;
   EXPECT_THROW(segmentPhases(shaft, head, settings), std::invalid_argument);
+}
+
+TEST(PhaseOverride, MovesOnlyTheBoundariesSetToTheNearestSamples) {
+  const sim::SimulatedTrial trial =
+      sim::simulateTrial(nominalPutter(), sim::TrialSimulationSettings{}, 7);
+  const ImuRecording& shaft = trial.imus[sensorIndex("shaft")];
+  const PhaseSegmentation detected = segmentPhases(shaft, trial.imus[sensorIndex("head")]);
+  EXPECT_EQ(applyPhaseOverride(detected, {}, shaft).swing.begin, detected.swing.begin);
+
+  const double period_s = 1.0 / shaft.rate_hz;
+  PhaseOverride byHand;
+  // 0.3 of a period off a sample: the boundary lands on that sample.
+  byHand.swingBegin_s = detected.swing.begin_s - 20.3 * period_s;
+  byHand.impact_s = detected.impact.time_s + 1.4 * period_s;
+  byHand.top_s = detected.top.time_s + 0.123;
+  byHand.finishEnd_s = shaft.time_s.back() + 0.6 * period_s;  // past the last sample's interval
+  const PhaseSegmentation moved = applyPhaseOverride(detected, byHand, shaft);
+  EXPECT_EQ(moved.swing.begin, detected.swing.begin - 20);
+  EXPECT_EQ(moved.staticBefore.end, moved.swing.begin);
+  EXPECT_DOUBLE_EQ(moved.swing.begin_s, shaft.time_s[moved.swing.begin]);
+  EXPECT_EQ(moved.staticBefore.begin, detected.staticBefore.begin);
+  EXPECT_EQ(moved.impact.sample, detected.impact.sample + 1);
+  EXPECT_DOUBLE_EQ(moved.impact.time_s, shaft.time_s[moved.impact.sample]);
+  EXPECT_DOUBLE_EQ(moved.top.time_s, byHand.top_s);
+  EXPECT_EQ(moved.top.sample, static_cast<std::size_t>(std::lround(byHand.top_s * shaft.rate_hz)));
+  EXPECT_EQ(moved.staticAfter.end, shaft.size());  // one past the last sample
+  EXPECT_EQ(moved.swing.end, detected.swing.end);
+  EXPECT_EQ(moved.staticAfter.begin, detected.staticAfter.begin);
+}
+
+TEST(PhaseOverride, RefusesBoundariesOutOfOrderOrOutsideTheRecording) {
+  const sim::SimulatedTrial trial =
+      sim::simulateTrial(nominalPutter(), sim::TrialSimulationSettings{}, 7);
+  const ImuRecording& shaft = trial.imus[sensorIndex("shaft")];
+  const PhaseSegmentation detected = segmentPhases(shaft, trial.imus[sensorIndex("head")]);
+  const auto refusal = [&](PhaseBoundary boundary, double time_s) {
+    PhaseOverride byHand;
+    boundaryTime(byHand, boundary) = time_s;
+    try {
+      applyPhaseOverride(detected, byHand, shaft);
+    } catch (const std::invalid_argument& error) {
+      return std::string(error.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(refusal(PhaseBoundary::Top, detected.impact.time_s + 0.05).find("in the order"),
+            std::string::npos);
+  EXPECT_NE(refusal(PhaseBoundary::SwingBegin, detected.staticBefore.begin_s).find("two samples"),
+            std::string::npos);
+  EXPECT_NE(refusal(PhaseBoundary::SwingEnd, detected.staticAfter.end_s).find("finish window"),
+            std::string::npos);
+  EXPECT_NE(refusal(PhaseBoundary::Impact, shaft.time_s.back() + 1.0).find("impact at"),
+            std::string::npos);
+  EXPECT_NE(refusal(PhaseBoundary::AddressBegin, -1.0).find("outside the recording"),
+            std::string::npos);
+  EXPECT_NE(refusal(PhaseBoundary::FinishEnd, std::numeric_limits<double>::infinity())
+                .find("outside the recording"),
+            std::string::npos);
 }
 
 }  // namespace

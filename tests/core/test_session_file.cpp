@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 
 #include "core/io/file_format.h"
@@ -35,6 +36,24 @@ TEST(SessionFile, RoundTripKeepsRelativePaths) {
   EXPECT_TRUE(read.trials.at(0).truthFile.empty());
 }
 
+TEST(SessionFile, PhaseBoundariesSetByHandRoundTrip) {
+  io::Session session;
+  session.modelFile = "m.json";
+  session.trials.push_back({"t1", {{"head", "h.txt"}, {"shaft", "s.txt"}}, "", ""});
+  session.trials.push_back(session.trials[0]);
+  session.trials[0].phases.swingBegin_s = 2.25;
+  session.trials[0].phases.impact_s = 3.5;
+  const std::string text = io::formatSession(session);
+  EXPECT_NE(text.find("\"swing_begin_s\": 2.25"), std::string::npos) << text;
+  const io::Session read = io::parseSession(text, "s.json");
+  EXPECT_EQ(read.trials[0].phases.swingBegin_s, 2.25);
+  EXPECT_EQ(read.trials[0].phases.impact_s, 3.5);
+  EXPECT_TRUE(std::isnan(read.trials[0].phases.top_s));
+  EXPECT_TRUE(read.trials[1].phases.empty());
+  // A trial without boundaries set by hand writes no "phases" key.
+  EXPECT_EQ(text.find("\"phases\"", text.find("\"phases\"") + 1), std::string::npos) << text;
+}
+
 TEST(SessionFile, TheSettingsKeyIsOptional) {
   const io::Session read = io::parseSession(
       R"({"format": "puttkin-session/1", "model": "m.json", "trials": []})", "s.json");
@@ -53,6 +72,12 @@ TEST(SessionFile, BadFilesNameTheKey) {
       {R"({"format": "puttkin-session/1", "model": "m", "trials": [{"imu": {}}]})",
        "trials[0].name: missing"},
       {"{\"format\": ", "not valid JSON"},
+      {R"({"format": "puttkin-session/1", "model": "m", "trials": [{"name": "a", "imu": {"head": "h"}, "phases": {"top": 1}}]})",
+       "trials[0].phases.top: unknown boundary"},
+      {R"({"format": "puttkin-session/1", "model": "m", "trials": [{"name": "a", "imu": {"head": "h"}, "phases": {"top_s": "1"}}]})",
+       "trials[0].phases.top_s: expected a number (s)"},
+      {R"({"format": "puttkin-session/1", "model": "m", "trials": [{"name": "a", "imu": {"head": "h"}, "phases": []}]})",
+       "trials[0].phases: expected an object"},
   };
   for (const auto& [text, reason] : cases) {
     try {
