@@ -3,15 +3,18 @@
 // file, look at the screen.
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <QApplication>
 #include <QDir>
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QImage>
 #include <QMenuBar>
+#include <QMouseEvent>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -22,6 +25,7 @@
 
 #include "core/io/session_file.h"
 #include "ui/mainwindow/main_window.h"
+#include "ui/plots/chart_view.h"
 #include "ui/plots/session_plots.h"
 #include "ui/plots/trial_plots.h"
 #include "ui/run/analysis_runner.h"
@@ -49,6 +53,41 @@ double greyLevelSpread(const QImage& image) {
   }
   const double mean = sum / count;
   return std::sqrt(std::max(0.0, sumSquares / count - mean * mean));
+}
+
+/// Pixels of `image` within a Manhattan distance `tolerance` of `colour`, below the top
+/// `skipTop_px` rows (where the 3D view's legend shows every colour whatever the scene).
+int pixelsNear(const QImage& image, const QColor& colour, int tolerance, int skipTop_px) {
+  int count = 0;
+  for (int y = skipTop_px; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      const QRgb pixel = image.pixel(x, y);
+      if (std::abs(qRed(pixel) - colour.red()) + std::abs(qGreen(pixel) - colour.green()) +
+              std::abs(qBlue(pixel) - colour.blue()) <=
+          tolerance) {
+        ++count;
+      }
+    }
+  }
+  return count;
+}
+
+/// Drags with the left button on `view` from time from_s to time to_s, as a hand does
+/// (press, moves, release); with `escape` the Esc key is pressed before the release.
+void dragOnChart(puttkin::ui::ChartView* view, double from_s, double to_s, bool escape = false) {
+  QWidget* viewport = view->viewport();
+  const QPoint from = view->viewportPositionOf(from_s);
+  const QPoint to = view->viewportPositionOf(to_s);
+  const auto send = [&](QEvent::Type type, const QPoint& at, Qt::MouseButtons buttons) {
+    QMouseEvent event(type, at, viewport->mapToGlobal(at), Qt::LeftButton, buttons, Qt::NoModifier);
+    QApplication::sendEvent(viewport, &event);
+  };
+  send(QEvent::MouseButtonPress, from, Qt::LeftButton);
+  for (int step = 1; step <= 4; ++step) {
+    send(QEvent::MouseMove, from + (to - from) * step / 4, Qt::LeftButton);
+  }
+  if (escape) QTest::keyClick(view, Qt::Key_Escape);
+  send(QEvent::MouseButtonRelease, to, Qt::NoButton);
 }
 
 /// A shown main window with the sample session open, errors not modal.
@@ -137,6 +176,79 @@ class MainWindowTest : public QObject {
     window.undoStack()->undo();
     QCOMPARE(window.document()->settings().estimation.bounds.beta_rad_s.upper, 0.5);
     QCOMPARE(window.document()->settings().estimation.swing.height_m.upper, 0.08);
+  }
+
+  void dragsAPhaseBoundaryToOverrideTheDetection() {
+    MainWindow window;
+    window.resize(1500, 950);
+    openSample(window);
+    window.sessionPanel()->setCurrentTrial(0);
+    window.setCheckedPipelines({QStringLiteral("standard")});
+    QSignalSpy finished(&window, &MainWindow::runFinished);
+    window.runSelectedTrial();
+    QVERIFY(finished.wait(60000));
+    auto* tabs = window.trialPlots()->findChild<QTabWidget*>();
+    QVERIFY(tabs != nullptr);
+    for (int i = 0; i < tabs->count(); ++i) {
+      if (tabs->tabText(i) == QLatin1String("Signals")) tabs->setCurrentIndex(i);
+    }
+    QTest::qWait(100);
+    puttkin::ui::ChartView* gyro = window.trialPlots()->phaseHandleViews().at(2);
+    QVERIFY(gyro->isVisible());
+    const puttkin::estimation::PhaseSegmentation detected = window.trialPlots()->shownPhases();
+    QCOMPARE(gyro->timeHandleTimes().size(), 6);
+    QCOMPARE(gyro->timeHandleTimes().at(1), detected.swing.begin_s);
+
+    // Esc during the drag puts the boundary back and leaves the session alone.
+    const int edits = window.undoStack()->count();
+    dragOnChart(gyro, detected.swing.begin_s, detected.swing.begin_s - 0.4, true);
+    QCOMPARE(window.undoStack()->count(), edits);
+    QCOMPARE(gyro->timeHandleTimes().at(1), detected.swing.begin_s);
+
+    // Drag the takeaway side of the address window 0.4 s earlier: stored in the session,
+    // the trial stale, the phases redrawn at once, undoable.
+    const double target_s = detected.swing.begin_s - 0.4;
+    dragOnChart(gyro, detected.swing.begin_s, target_s);
+    const puttkin::io::SessionTrial& trial = window.document()->session().trials[0];
+    QVERIFY2(std::abs(trial.phases.swingBegin_s - target_s) < 0.01,
+             qPrintable(QString::number(trial.phases.swingBegin_s)));
+    QVERIFY(std::isnan(trial.phases.impact_s));
+    QCOMPARE(window.sessionPanel()->statusText(0), QStringLiteral("stale"));
+    QVERIFY(std::abs(window.trialPlots()->shownPhases().swing.begin_s - target_s) < 0.006);
+    QCOMPARE(window.trialPlots()->shownPhases().impact.time_s, detected.impact.time_s);
+    QCOMPARE(window.undoStack()->count(), edits + 1);
+    QDir().mkpath(QStringLiteral(PUTTKIN_SCREENSHOT_DIR));
+    QVERIFY(window.trialPlots()->grab().save(
+        QStringLiteral(PUTTKIN_SCREENSHOT_DIR "/phase_boundaries.png")));
+
+    // A top dragged past the impact is refused with the reason; nothing changes.
+    dragOnChart(gyro, detected.top.time_s, detected.impact.time_s + 0.2);
+    QVERIFY2(window.lastMessage().contains(QLatin1String("order")),
+             qPrintable(window.lastMessage()));
+    QVERIFY(std::isnan(window.document()->session().trials[0].phases.top_s));
+    QCOMPARE(window.undoStack()->count(), edits + 1);
+
+    // The next run uses the boundary set by hand; so does a saved and reopened session.
+    const double byHand_s = window.document()->session().trials[0].phases.swingBegin_s;
+    window.runSelectedTrial();
+    QVERIFY(finished.wait(60000));
+    const auto& analysis = window.document()->trials()[0].analysis;
+    QVERIFY(std::abs(analysis->input.phases.swing.begin_s - byHand_s) < 0.006);
+    QVERIFY(std::abs(analysis->input.phases.staticBefore.end_s - byHand_s) < 0.006);
+    QTemporaryDir folder;
+    QVERIFY(window.saveSessionAs(folder.filePath(QStringLiteral("s.json"))));
+    const puttkin::io::Session saved =
+        puttkin::io::loadSession(folder.filePath(QStringLiteral("s.json")).toStdString());
+    QCOMPARE(saved.trials[0].phases.swingBegin_s, byHand_s);
+
+    // Undo the move (past the run, which is not an edit): the detected phases are back.
+    window.undoStack()->undo();
+    QVERIFY(window.document()->session().trials[0].phases.empty());
+    QCOMPARE(window.trialPlots()->shownPhases().swing.begin_s, detected.swing.begin_s);
+    window.undoStack()->redo();
+    QCOMPARE(window.document()->session().trials[0].phases.swingBegin_s, byHand_s);
+    window.resetPhaseBoundaries();
+    QVERIFY(window.document()->session().trials[0].phases.empty());
   }
 
   void cancelStopsARunWithinAFractionOfASecond() {
@@ -243,6 +355,12 @@ class MainWindowTest : public QObject {
     QVERIFY(window.sessionPlots()->exportChart(
         QStringLiteral(PUTTKIN_SCREENSHOT_DIR "/session_plot.png")));
     QVERIFY2(greyLevelSpread(view) > 5.0, "the 3D view rendered a blank image");
+    // The scene itself, not only its legend: the proposed pipeline's path is drawn.
+    const int pathPixels = pixelsNear(view, QColor(40, 170, 80), 60, view.height() / 3);
+    qInfo("3D view: %d pixels of the proposed path below its legend", pathPixels);
+    QVERIFY2(pathPixels > 50, qPrintable(QStringLiteral("%1 pixels of the proposed path in the "
+                                                        "3D view")
+                                             .arg(pathPixels)));
     QVERIFY2(greyLevelSpread(window.grab().toImage()) > 5.0, "the window rendered blank");
   }
 

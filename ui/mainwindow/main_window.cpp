@@ -252,6 +252,9 @@ void MainWindow::createMenusAndToolbar() {
   redo->setShortcut(QKeySequence::Redo);
   edit->addAction(undo);
   edit->addAction(redo);
+  edit->addSeparator();
+  edit->addAction(tr("Reset &phase boundaries of the trial"), this,
+                  &MainWindow::resetPhaseBoundaries);
 
   QMenu* run = menuBar()->addMenu(tr("&Run"));
   runTrialAction_ = run->addAction(tr("Run selected &trial"), this, &MainWindow::runSelectedTrial);
@@ -335,12 +338,14 @@ void MainWindow::connectDocument() {
     for (const QString& note : document_->modelNotes()) log(note);
     shownTrial_ = -1;
     drawnTrial_ = -1;
+    drawnAnalysis_.reset();
     showTrial(sessionPanel_->currentTrial());
     refreshSessionPlots();
     updateTitle();
     updateActions();
   });
   connect(document_, &SessionDocument::structureChanged, this, [this] {
+    showTrial(shownTrial_);  // an undo may have moved its phase boundaries
     updateTitle();
     updateActions();
     refreshSessionPlots();
@@ -359,6 +364,7 @@ void MainWindow::connectDocument() {
     if (syncingPanels_) return;
     document_->setModel(model);
     putterView_->setModel(model);
+    drawnTrial_ = -1;  // the putter is posed anew along the same results
     showTrial(shownTrial_);
   });
   connect(modelPanel_, &ModelPanel::markerResidualsChanged, putterView_,
@@ -370,6 +376,10 @@ void MainWindow::connectDocument() {
     putterView_->setTime(time_s);
     trialPlots_->setCursorTime(time_s);
   });
+  connect(trialPlots_, &TrialPlots::phaseBoundaryMoved, this,
+          [this](estimation::PhaseBoundary boundary, double time_s) {
+            setPhaseBoundary(shownTrial_, boundary, time_s);
+          });
   connect(trialPlots_, &TrialPlots::cursorMoved, this, [this](double time_s) {
     playbackBar_->setTime(time_s);
     putterView_->setTime(time_s);
@@ -705,8 +715,10 @@ void MainWindow::onTrialSelected(int trial) {
 void MainWindow::showTrial(int trial) {
   shownTrial_ = trial;
   std::shared_ptr<const analysis::TrialAnalysis> analysis;
+  estimation::PhaseOverride phases;
   if (trial >= 0 && static_cast<std::size_t>(trial) < document_->trialCount()) {
     analysis = document_->trials()[static_cast<std::size_t>(trial)].analysis;
+    phases = document_->session().trials[static_cast<std::size_t>(trial)].phases;
   }
   // Plots and 3D scene of a trial cost 30-50 ms and one or two renders (0.1-0.3 s on
   // software OpenGL): while a run goes, a result for the trial on show waits for the run's
@@ -715,9 +727,16 @@ void MainWindow::showTrial(int trial) {
     redrawPending_ = true;
     return;
   }
+  if (trial == drawnTrial_ && analysis == drawnAnalysis_) {
+    // The same results: only the phase boundaries set by hand can have changed. Keeps the
+    // plots' zoom and the camera where the user left them.
+    if (analysis) trialPlots_->setPhaseOverride(phases);
+    return;
+  }
   drawnTrial_ = trial;
+  drawnAnalysis_ = analysis;
   redrawPending_ = false;
-  trialPlots_->setAnalysis(analysis);
+  trialPlots_->setAnalysis(analysis, phases);
   PlaybackScene scene;
   if (analysis) {
     const QString shown = shownPipelineBox_->currentText();
@@ -753,6 +772,51 @@ void MainWindow::showTrial(int trial) {
     playbackBar_->setTime(address_s);
     putterView_->setTime(address_s);
   }
+}
+
+bool MainWindow::setPhaseBoundary(int trial, estimation::PhaseBoundary boundary, double time_s) {
+  const auto index = static_cast<std::size_t>(trial);
+  if (trial < 0 || index >= document_->trialCount()) return false;
+  const std::shared_ptr<const analysis::TrialAnalysis> analysis =
+      document_->trials()[index].analysis;
+  const QString what = QString::fromLatin1(estimation::toString(boundary));
+  if (!analysis || analysis->input.imus.size() < 2) {
+    showError(tr("Phase boundary"), tr("Run the trial once before moving its %1.").arg(what));
+    return false;
+  }
+  estimation::PhaseOverride phases = document_->session().trials[index].phases;
+  estimation::boundaryTime(phases, boundary) = time_s;
+  try {
+    // The boundaries as the next run will see them: detected with the current settings,
+    // then moved by hand.
+    const estimation::EstimationInput& input = analysis->input;
+    estimation::applyPhaseOverride(
+        estimation::segmentPhases(input.imus[0], input.imus[1],
+                                  document_->settings().estimation.phases),
+        phases, input.imus[0]);
+  } catch (const std::exception& error) {
+    showError(tr("Phase boundary"), QString::fromStdString(error.what()));
+    trialPlots_->setPhaseOverride(document_->session().trials[index].phases);  // handles back
+    return false;
+  }
+  const SessionSnapshot before = document_->snapshot();
+  document_->setTrialPhases(index, phases);
+  pushSessionEdit(tr("Move %1 to %2 s").arg(what).arg(time_s, 0, 'f', 3), before);
+  log(tr("%1: %2 set by hand to %3 s (results stale)")
+          .arg(QString::fromStdString(document_->session().trials[index].name), what)
+          .arg(time_s, 0, 'f', 3));
+  return true;
+}
+
+void MainWindow::resetPhaseBoundaries() {
+  const int trial = shownTrial_;
+  if (trial < 0 || static_cast<std::size_t>(trial) >= document_->trialCount() ||
+      document_->session().trials[static_cast<std::size_t>(trial)].phases.empty()) {
+    return;
+  }
+  const SessionSnapshot before = document_->snapshot();
+  document_->setTrialPhases(static_cast<std::size_t>(trial), {});
+  pushSessionEdit(tr("Reset phase boundaries"), before);
 }
 
 void MainWindow::refreshSessionPlots() {

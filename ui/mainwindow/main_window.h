@@ -69,6 +69,13 @@ class MainWindow : public QMainWindow {
   bool exportResults(const QString& folder);
   bool export3dView(const QString& pngPath);
 
+  /// Moves phase boundary `boundary` of trial `trial` to time_s (IMU clock, s), as a drag
+  /// on the plots does (undoable; the trial's results become stale). False, with the
+  /// reason shown, when the trial has no results yet or the phases would be out of order.
+  bool setPhaseBoundary(int trial, estimation::PhaseBoundary boundary, double time_s);
+  /// The selected trial's phases back to the detected ones (undoable).
+  void resetPhaseBoundaries();
+
   /// The pipelines the Run actions run (checked in the Run menu).
   QStringList checkedPipelines() const;
   void setCheckedPipelines(const QStringList& pipelines);
@@ -151,7 +158,9 @@ class MainWindow : public QMainWindow {
   bool interactive_ = true;
   bool syncingPanels_ = false;  ///< the panels are being given the document's state
   int shownTrial_ = -1;
-  int drawnTrial_ = -1;         ///< the trial the plots and the 3D view show
+  int drawnTrial_ = -1;  ///< the trial the plots and the 3D view show
+  /// The results they show (a trial redrawn with the same results only needs its phases).
+  std::shared_ptr<const analysis::TrialAnalysis> drawnAnalysis_;
   bool redrawPending_ = false;  ///< its results changed during a run: redraw at the end
   std::size_t runTotal_ = 0;
   std::size_t runDone_ = 0;

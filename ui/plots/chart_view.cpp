@@ -36,6 +36,9 @@ constexpr double kDeepestZoom = 1e-3;
 constexpr int kExportScale = 2;
 const QSize kHiddenViewExportSize(900, 360);
 const QColor kCursorColour(0xC2, 0x18, 0x5B);
+const QColor kHandleColour(0x30, 0x30, 0x30);
+/// How near (px) to a time handle a press grabs it.
+constexpr double kHandleGrab_px = 4.0;
 // Above every series and the legend (Qt Charts stacks its own items below 10).
 constexpr qreal kCursorZ = 100.0;
 // How a hidden series' legend marker is dimmed.
@@ -125,9 +128,10 @@ ChartView::ChartView(QChart* chart, QWidget* parent) : QChartView(chart, parent)
   cursorLine_->setPen(cursorPen);
   cursorLine_->setZValue(kCursorZ);
   cursorLine_->hide();
+  setMouseTracking(true);  // the pointer's shape shows where a handle can be grabbed
   connect(chart, &QChart::plotAreaChanged, this, [this] {
     updateTickSteps();
-    updateCursorLine();
+    updateTimeLines();
   });
 }
 
@@ -183,7 +187,7 @@ void ChartView::setHomeTimeRange(double begin_s, double end_s) {
   homeEnd_s_ = end_s;
   hasHome_ = true;
   if (QValueAxis* axis = timeAxis()) {
-    connect(axis, &QValueAxis::rangeChanged, this, &ChartView::updateCursorLine,
+    connect(axis, &QValueAxis::rangeChanged, this, &ChartView::updateTimeLines,
             Qt::UniqueConnection);
   }
   applyTimeRange(begin_s, end_s);
@@ -227,7 +231,7 @@ bool ChartView::applyTimeRange(double begin_s, double end_s) {
   setRoundTicks(axis, roundStep(end_s - begin_s,
                                 intervalsFor(chart()->plotArea().width(), kTimeTickSpacing_px)));
   axis->setRange(begin_s, end_s);
-  updateCursorLine();
+  updateTimeLines();
   return true;
 }
 
@@ -245,21 +249,84 @@ void ChartView::updateTickSteps() {
 
 void ChartView::setCursorTime(double time_s) {
   cursorTime_s_ = time_s;
-  updateCursorLine();
+  updateTimeLines();
 }
 
-void ChartView::updateCursorLine() {
+void ChartView::updateTimeLines() {
   const QValueAxis* axis = timeAxis();
   const QRectF plot = chart()->plotArea();
-  if (!axis || !std::isfinite(cursorTime_s_) || cursorTime_s_ < axis->min() ||
-      cursorTime_s_ > axis->max() || axis->max() <= axis->min() || plot.isEmpty()) {
-    cursorLine_->hide();
+  const bool usable = axis && axis->max() > axis->min() && !plot.isEmpty();
+  const auto place = [&](QGraphicsLineItem* line, double time_s) {
+    if (!usable || !std::isfinite(time_s) || time_s < axis->min() || time_s > axis->max()) {
+      line->hide();
+      return;
+    }
+    const double x =
+        plot.left() + (time_s - axis->min()) / (axis->max() - axis->min()) * plot.width();
+    line->setLine(x, plot.top(), x, plot.bottom());
+    line->show();
+  };
+  place(cursorLine_, cursorTime_s_);
+  for (int i = 0; i < handles_.size(); ++i) place(handleLines_[i], handles_[i].time_s);
+}
+
+void ChartView::setTimeHandles(const QVector<TimeHandle>& handles) {
+  if (draggedHandle_ >= 0) finishHandleDrag(false);
+  while (handleLines_.size() > handles.size()) delete handleLines_.takeLast();
+  QPen pen(kHandleColour, 1.0, Qt::DotLine);
+  pen.setCosmetic(true);
+  while (handleLines_.size() < handles.size()) {
+    auto* line = new QGraphicsLineItem(chart());
+    line->setPen(pen);
+    line->setZValue(kCursorZ - 1.0);
+    handleLines_.push_back(line);
+  }
+  handles_ = handles;
+  updateTimeLines();
+}
+
+QVector<double> ChartView::timeHandleTimes() const {
+  QVector<double> times;
+  for (const TimeHandle& handle : handles_) times.push_back(handle.time_s);
+  return times;
+}
+
+QPoint ChartView::viewportPositionOf(double time_s) const {
+  const QValueAxis* axis = timeAxis();
+  const QRectF plot = chart()->plotArea();
+  if (!axis || axis->max() <= axis->min()) return {};
+  const double x =
+      plot.left() + (time_s - axis->min()) / (axis->max() - axis->min()) * plot.width();
+  return mapFromScene(chart()->mapToScene(QPointF(x, plot.center().y())));
+}
+
+int ChartView::handleAt(const QPoint& viewportPosition) const {
+  const QPointF position = chart()->mapFromScene(mapToScene(viewportPosition));
+  int nearest = -1;
+  double nearest_px = kHandleGrab_px;
+  for (int i = 0; i < handleLines_.size(); ++i) {
+    if (!handleLines_[i]->isVisible()) continue;
+    const double distance_px = std::abs(handleLines_[i]->line().x1() - position.x());
+    if (distance_px <= nearest_px) {
+      nearest = i;
+      nearest_px = distance_px;
+    }
+  }
+  return nearest;
+}
+
+void ChartView::finishHandleDrag(bool commit) {
+  const int index = draggedHandle_;
+  draggedHandle_ = -1;
+  drag_ = Drag::None;
+  unsetCursor();
+  if (index < 0 || index >= handles_.size()) return;
+  if (!commit || handles_[index].time_s == draggedFrom_s_) {
+    handles_[index].time_s = draggedFrom_s_;
+    updateTimeLines();
     return;
   }
-  const double fraction = (cursorTime_s_ - axis->min()) / (axis->max() - axis->min());
-  const double x = plot.left() + fraction * plot.width();
-  cursorLine_->setLine(x, plot.top(), x, plot.bottom());
-  cursorLine_->show();
+  emit timeHandleMoved(index, handles_[index].time_s);
 }
 
 double ChartView::timeAt(const QPoint& viewportPosition, bool clamp) const {
@@ -313,7 +380,11 @@ void ChartView::mousePressEvent(QMouseEvent* event) {
     QChartView::mousePressEvent(event);
     return;
   }
-  if (pan) {
+  if (const int handle = pan ? -1 : handleAt(event->pos()); handle >= 0) {
+    drag_ = Drag::Handle;
+    draggedHandle_ = handle;
+    draggedFrom_s_ = handles_[handle].time_s;
+  } else if (pan) {
     drag_ = Drag::Pan;
     lastDragPosition_ = event->pos();
     setCursor(Qt::ClosedHandCursor);
@@ -329,10 +400,22 @@ void ChartView::mousePressEvent(QMouseEvent* event) {
 void ChartView::mouseMoveEvent(QMouseEvent* event) {
   QValueAxis* axis = timeAxis();
   if (drag_ == Drag::None || !axis) {
+    // Hovering: the pointer and the tooltip say when a press would grab a handle.
+    const int handle = axis && inPlotArea(event->pos()) ? handleAt(event->pos()) : -1;
+    if (handle >= 0) {
+      setCursor(Qt::SizeHorCursor);
+      setToolTip(tr("%1: drag to move it (Esc cancels)").arg(handles_[handle].name));
+    } else if (!toolTip().isEmpty()) {
+      unsetCursor();
+      setToolTip(QString());
+    }
     QChartView::mouseMoveEvent(event);
     return;
   }
-  if (drag_ == Drag::Cursor) {
+  if (drag_ == Drag::Handle) {
+    handles_[draggedHandle_].time_s = timeAt(event->pos(), true);
+    updateTimeLines();
+  } else if (drag_ == Drag::Cursor) {
     const double time_s = timeAt(event->pos(), true);
     if (time_s != cursorTime_s_) {
       setCursorTime(time_s);
@@ -357,8 +440,12 @@ void ChartView::mouseReleaseEvent(QMouseEvent* event) {
     QChartView::mouseReleaseEvent(event);
     return;
   }
-  if (drag_ == Drag::Pan) unsetCursor();
-  drag_ = Drag::None;
+  if (drag_ == Drag::Handle) {
+    finishHandleDrag(true);
+  } else {
+    if (drag_ == Drag::Pan) unsetCursor();
+    drag_ = Drag::None;
+  }
   event->accept();
 }
 
@@ -371,7 +458,21 @@ void ChartView::mouseDoubleClickEvent(QMouseEvent* event) {
   event->accept();
 }
 
+bool ChartView::event(QEvent* event) {
+  if (event->type() == QEvent::ShortcutOverride && drag_ == Drag::Handle &&
+      static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape) {
+    event->accept();  // delivered as a key press instead of triggering the shortcut
+    return true;
+  }
+  return QChartView::event(event);
+}
+
 void ChartView::keyPressEvent(QKeyEvent* event) {
+  if (event->key() == Qt::Key_Escape && drag_ == Drag::Handle) {
+    finishHandleDrag(false);
+    event->accept();
+    return;
+  }
   if (event->key() == Qt::Key_0 && (event->modifiers() & Qt::ControlModifier) && timeAxis()) {
     resetZoom();
     event->accept();

@@ -25,6 +25,9 @@ namespace puttkin::ui {
 ///  - left press or drag in the plot area: puts the time cursor there and emits cursorMoved;
 ///  - middle-button drag, or Shift + left drag: pans in time;
 ///  - double-click or Ctrl+0: back to the home ranges (setHomeTimeRange, setHomeValueRange);
+///  - left drag of a time handle (setTimeHandles; the pointer becomes a horizontal-resize
+///    arrow within a few pixels of one): moves it, emits timeHandleMoved on release; Esc
+///    during the drag puts it back;
 ///  - click on a legend marker: shows or hides its series, and every series of the chart with
 ///    the same name (a band drawn as two series shows one marker; the later ones of a name
 ///    have their markers hidden).
@@ -58,6 +61,20 @@ class ChartView : public QtCharts::QChartView {
   /// hidden series keeps its legend marker, dimmed, so that it can be shown again.
   void setSeriesVisible(const QString& name, bool visible);
 
+  /// A draggable vertical line at a time (a phase boundary): its name (shown as the
+  /// tooltip) and time, s.
+  struct TimeHandle {
+    QString name;
+    double time_s = 0.0;
+  };
+  /// Replaces the time handles (empty: none). Index i of timeHandleMoved is handles[i].
+  void setTimeHandles(const QVector<TimeHandle>& handles);
+  /// The handles' times as shown, s (a dragged handle where it is being dragged).
+  QVector<double> timeHandleTimes() const;
+  /// The viewport position of time_s at the plot area's vertical middle (where a user
+  /// would grab a line at that time).
+  QPoint viewportPositionOf(double time_s) const;
+
   /// Call after adding or removing series: connects the legend markers to the toggles and
   /// hides the markers of repeated names.
   void connectLegendMarkers();
@@ -77,6 +94,8 @@ class ChartView : public QtCharts::QChartView {
   void timeRangeChanged(double begin_s, double end_s);
   /// The user showed or hid the series named `name` with its legend marker.
   void seriesVisibilityToggled(const QString& name, bool visible);
+  /// The user dragged time handle `index` to time_s (s, within the home range) and let go.
+  void timeHandleMoved(int index, double time_s);
 
  protected:
   void wheelEvent(QWheelEvent* event) override;
@@ -85,9 +104,11 @@ class ChartView : public QtCharts::QChartView {
   void mouseReleaseEvent(QMouseEvent* event) override;
   void mouseDoubleClickEvent(QMouseEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
+  /// Takes Esc from the window's shortcuts (Cancel run) while a handle is dragged.
+  bool event(QEvent* event) override;
 
  private:
-  enum class Drag { None, Cursor, Pan };
+  enum class Drag { None, Cursor, Pan, Handle };
 
   QtCharts::QValueAxis* timeAxis() const;
   QtCharts::QValueAxis* valueAxis() const;
@@ -98,12 +119,21 @@ class ChartView : public QtCharts::QChartView {
   bool inPlotArea(const QPoint& viewportPosition) const;
   /// Applies [begin_s, end_s], clipped to the home range; true when it changed the axis.
   bool applyTimeRange(double begin_s, double end_s);
-  void updateCursorLine();
+  /// Places the cursor line and the handle lines at their times on the current range.
+  void updateTimeLines();
+  /// The handle within grabbing distance of a viewport position, -1 when none.
+  int handleAt(const QPoint& viewportPosition) const;
+  /// Ends a handle drag: emits timeHandleMoved when `commit`, else puts the handle back.
+  void finishHandleDrag(bool commit);
   /// Round tick steps for the current ranges and plot size (few enough not to be elided).
   void updateTickSteps();
   void toggleSeriesOfMarker();
 
   QGraphicsLineItem* cursorLine_ = nullptr;
+  QVector<TimeHandle> handles_;
+  QVector<QGraphicsLineItem*> handleLines_;
+  int draggedHandle_ = -1;
+  double draggedFrom_s_ = 0.0;  ///< where the dragged handle was when the drag began
   double cursorTime_s_ = std::numeric_limits<double>::quiet_NaN();
   double homeBegin_s_ = 0.0;
   double homeEnd_s_ = 0.0;

@@ -156,9 +156,10 @@ TrialPlots::TrialPlots(QWidget* parent)
   auto* sensorLabel = new QLabel(tr("Sensor:"));
   sensorCombo_ = new QComboBox;
   sensorLabel->setBuddy(sensorCombo_);
-  auto* hint =
-      new QLabel(tr("Wheel: zoom time · Click or drag: cursor · Shift+drag or middle drag: pan · "
-                    "Double-click or Ctrl+0: whole trial · Legend: show/hide"));
+  auto* hint = new QLabel(
+      tr("Wheel: zoom time · Click or drag: cursor · Shift+drag or middle drag: pan · "
+         "Double-click or Ctrl+0: whole trial · Drag a dotted line: move a phase boundary · "
+         "Legend: show/hide"));
   hint->setEnabled(false);  // greyed: a reminder, not content
   sensorRow->addWidget(sensorLabel);
   sensorRow->addWidget(sensorCombo_);
@@ -266,6 +267,9 @@ void TrialPlots::linkViews() {
           if (other != view) other->setTimeRange(begin_s, end_s);
         }
       });
+      connect(view, &ChartView::timeHandleMoved, this, [this](int index, double time_s) {
+        emit phaseBoundaryMoved(static_cast<estimation::PhaseBoundary>(index), time_s);
+      });
       connect(view, &ChartView::seriesVisibilityToggled, this,
               [view, siblings](const QString& name, bool visible) {
                 for (ChartView* other : siblings) {
@@ -276,8 +280,10 @@ void TrialPlots::linkViews() {
   }
 }
 
-void TrialPlots::setAnalysis(std::shared_ptr<const analysis::TrialAnalysis> analysis) {
+void TrialPlots::setAnalysis(std::shared_ptr<const analysis::TrialAnalysis> analysis,
+                             const estimation::PhaseOverride& phaseOverride) {
   analysis_ = std::move(analysis);
+  phaseOverride_ = phaseOverride;
   if (!analysis_) {
     {
       const QSignalBlocker blocker(sensorCombo_);
@@ -308,6 +314,15 @@ void TrialPlots::setAnalysis(std::shared_ptr<const analysis::TrialAnalysis> anal
 
 void TrialPlots::setSettings(const io::AnalysisSettings& settings) {
   settings_ = settings;
+  refreshPhases();
+}
+
+void TrialPlots::setPhaseOverride(const estimation::PhaseOverride& phaseOverride) {
+  phaseOverride_ = phaseOverride;
+  refreshPhases();
+}
+
+void TrialPlots::refreshPhases() {
   if (!analysis_) return;
   detectPhases();
   setBandContents();
@@ -326,12 +341,24 @@ void TrialPlots::detectPhases() {
   const estimation::EstimationInput& input = analysis_->input;
   if (input.imus.size() < 2) return;
   try {
-    livePhases_ =
-        estimation::segmentPhases(input.imus[0], input.imus[1], settings_.estimation.phases);
-  } catch (const std::exception& error) {  // PhaseError, or settings segmentPhases refuses
+    livePhases_ = estimation::applyPhaseOverride(
+        estimation::segmentPhases(input.imus[0], input.imus[1], settings_.estimation.phases),
+        phaseOverride_, input.imus[0]);
+  } catch (const std::exception& error) {  // PhaseError, settings or an override refused
     phaseProblem_ = QString::fromStdString(error.what());
   }
+  QVector<ChartView::TimeHandle> handles;
+  for (int b = 0; b <= static_cast<int>(estimation::PhaseBoundary::FinishEnd); ++b) {
+    const auto boundary = static_cast<estimation::PhaseBoundary>(b);
+    handles.push_back({QString::fromLatin1(estimation::toString(boundary)),
+                       estimation::boundaryTime(shownPhases(), boundary)});
+  }
+  for (ChartView* view : phaseHandleViews()) view->setTimeHandles(handles);
   updateTitles();
+}
+
+QVector<ChartView*> TrialPlots::phaseHandleViews() const {
+  return {heightView_, speedView_, gyroView_, accView_};
 }
 
 const estimation::PhaseSegmentation& TrialPlots::shownPhases() const {
@@ -408,9 +435,10 @@ void TrialPlots::updateTitles() {
     QString title = page.name == kSignalsTab
                         ? QStringLiteral("%1 · %2 (sensor frame)").arg(trial, sensor)
                         : QStringLiteral("%1 · %2 · %3").arg(trial, sensor, frame);
+    if (!phaseOverride_.empty()) title += tr(" · phase boundaries set by hand");
     if (!phaseProblem_.isEmpty()) {
-      title +=
-          tr(" · phases of the last run: the current settings find none (%1)").arg(phaseProblem_);
+      title += tr(" · phases of the last run: the current settings and boundaries find none (%1)")
+                   .arg(phaseProblem_);
     }
     page.views.front()->chart()->setTitle(title);
   }

@@ -47,7 +47,9 @@ class TrialPlots : public QWidget {
   /// Shows `analysis` (the sensor selection is kept when the new trial has the same sensor);
   /// nullptr clears the plots and shows "Run a pipeline to see its trajectories". Resets the
   /// zoom to the whole trial; keeps the series the user hid by name.
-  void setAnalysis(std::shared_ptr<const analysis::TrialAnalysis> analysis);
+  /// `phaseOverride`: the boundaries set by hand for the trial (setPhaseOverride).
+  void setAnalysis(std::shared_ptr<const analysis::TrialAnalysis> analysis,
+                   const estimation::PhaseOverride& phaseOverride = {});
   /// The bands follow `settings` (height band, stationarity bound); redraws the Height and
   /// Speed charts from the series already computed.
   void setSettings(const io::AnalysisSettings& settings);
@@ -63,13 +65,23 @@ class TrialPlots : public QWidget {
   int seriesCount(const QString& tabName) const;
   /// "Position", "Height", "Speed", "Orientation error", "Signals".
   QStringList tabNames() const;
-  /// The phases drawn: those the current phase-detection settings find on the trial (updated
-  /// at once when they change), else the last run's. Requires an analysis.
+  /// The boundaries set by hand for the trial shown (the session file's), applied over the
+  /// detected phases; the phases and their handles are redrawn at once.
+  void setPhaseOverride(const estimation::PhaseOverride& phaseOverride);
+  /// The phases drawn: those the current phase-detection settings find on the trial with the
+  /// boundaries set by hand moved (updated at once when either changes), else the last
+  /// run's. Requires an analysis.
   const estimation::PhaseSegmentation& shownPhases() const;
+  /// The charts whose phase boundaries can be dragged (Signals, Height, Speed; for tests).
+  QVector<ChartView*> phaseHandleViews() const;
 
  signals:
   /// The user put the time cursor at time_s (IMU clock, s) on one of the charts.
   void cursorMoved(double time_s);
+  /// The user dragged phase boundary `boundary` to time_s (IMU clock, s) on one of the
+  /// charts. The plots do not apply it themselves: the owner of the session stores it and
+  /// gives it back through setPhaseOverride().
+  void phaseBoundaryMoved(estimation::PhaseBoundary boundary, double time_s);
 
  private:
   struct Curve;         // one line of a chart
@@ -106,8 +118,11 @@ class TrialPlots : public QWidget {
   static std::vector<std::pair<QtCharts::QXYSeries*, const QVector<QPointF>*>> prepareChart(
       ChartView* view, const ChartContent& content);
   void updateTitles();
-  /// Re-detects the phases with the current settings into livePhases_.
+  /// Re-detects the phases with the current settings and override into livePhases_ and
+  /// moves the boundary handles there.
   void detectPhases();
+  /// detectPhases(), then the charts that show phases or bands redrawn.
+  void refreshPhases();
 
   std::string selectedSensor() const;
   /// Whether the estimates are shown validated, in the lab frame, with the reference.
@@ -130,6 +145,7 @@ class TrialPlots : public QWidget {
   std::optional<estimation::PhaseSegmentation> livePhases_;
   QString phaseProblem_;  ///< why the current settings find no phases (empty when they do)
   io::AnalysisSettings settings_;
+  estimation::PhaseOverride phaseOverride_;
   double cursorTime_s_;  ///< NaN: no cursor
   std::unique_ptr<Cache> cache_;
 };

@@ -114,6 +114,14 @@ void SessionDocument::setTrialResult(std::size_t trial,
   emit trialChanged(static_cast<int>(trial));
 }
 
+void SessionDocument::setTrialPhases(std::size_t trial, const estimation::PhaseOverride& phases) {
+  if (trial >= trials_.size()) return;
+  session_.trials[trial].phases = phases;
+  trials_[trial].stale = true;
+  setModified(true);
+  emit trialChanged(static_cast<int>(trial));
+}
+
 void SessionDocument::setTrialError(std::size_t trial, const QString& error) {
   if (trial >= trials_.size()) return;
   trials_[trial].error = error;

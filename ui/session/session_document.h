@@ -63,6 +63,9 @@ class SessionDocument : public QObject {
   void setModel(const model::PutterModel& model);          ///< every trial becomes stale
   void setTrialResult(std::size_t trial, std::shared_ptr<const analysis::TrialAnalysis> result);
   void setTrialError(std::size_t trial, const QString& error);
+  /// The trial's phase boundaries set by hand (the session file's "phases"); its results
+  /// become stale.
+  void setTrialPhases(std::size_t trial, const estimation::PhaseOverride& phases);
 
   SessionSnapshot snapshot() const;
   /// Replaces session and trial states (an undoable edit or its undo). Marks modified.
