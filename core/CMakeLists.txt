@@ -5,12 +5,16 @@ add_library(puttkin_core STATIC
   analysis/session_analysis.h
   analysis/session_table.cpp
   analysis/session_table.h
+  analysis/session_report.cpp
+  analysis/session_report.h
   analysis/stroke_metrics.cpp
   analysis/stroke_metrics.h
   analysis/trial_analysis.cpp
   analysis/trial_analysis.h
   analysis/trial_files.cpp
   analysis/trial_files.h
+  analysis/trial_metrics.cpp
+  analysis/trial_metrics.h
   analysis/trial_series.cpp
   analysis/trial_series.h
   data/imu_recording.h

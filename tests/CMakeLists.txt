@@ -34,6 +34,7 @@ add_executable(puttkin_core_tests
   core/test_stroke_motion.cpp
   core/test_stroke_simulator.cpp
   core/test_stroke_metrics.cpp
+  core/test_trial_metrics.cpp
   core/test_strapdown.cpp
   core/test_text.cpp
   core/test_time_sync.cpp

@@ -13,6 +13,8 @@ add_library(puttkin_ui STATIC
   plots/session_plots.h
   plots/trial_plots.cpp
   plots/trial_plots.h
+  report/pdf_report.cpp
+  report/pdf_report.h
   run/analysis_runner.cpp
   run/analysis_runner.h
   session/import_dialog.cpp

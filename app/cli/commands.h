@@ -12,6 +12,7 @@ using Arguments = std::vector<std::string>;
 int runAnalyze(const Arguments& arguments);
 int runBatch(const Arguments& arguments);
 int runInspect(const Arguments& arguments);
+int runReport(const Arguments& arguments);
 int runSimulate(const Arguments& arguments);
 
 }  // namespace puttkin::cli

@@ -141,6 +141,61 @@ std::size_t nearestSample(const std::vector<double>& time_s, double t_s) {
 
 // The head's pose and the head centre's position at t_s, interpolated between the samples
 // around it (linear for the position, slerp for the orientations).
+/// The head centre's velocity and the two sensors' orientations at the impact.
+struct ImpactState {
+  Eigen::Vector3d velocity_m_s;
+  Eigen::Matrix3d head;
+  Eigen::Matrix3d shaft;
+};
+
+// Through the last three samples up to `last`: the velocity as a parabola (a line would add
+// twice the curvature of the speed's approach to its peak, about 1 % of the speed), the
+// orientations along their last rotation.
+ImpactState extrapolateToImpact(const Kinematics& kinematics, double impact_s, std::size_t last) {
+  const std::size_t k1 = last, k2 = last - 1, k3 = last - 2;
+  for (std::size_t k : {k1, k2, k3}) kinematics.require(k, "the impact");
+  const std::vector<double>& time_s = kinematics.time_s;
+  const double reach = (impact_s - time_s[k1]) / (time_s[k1] - time_s[k2]);  // in samples
+  ImpactState state;
+  state.velocity_m_s = 0.5 * (reach + 1.0) * (reach + 2.0) * kinematics.centre_m_s[k1] -
+                       reach * (reach + 2.0) * kinematics.centre_m_s[k2] +
+                       0.5 * reach * (reach + 1.0) * kinematics.centre_m_s[k3];
+  state.head = expOf(reach * logOf(kinematics.head[k1] * kinematics.head[k2].transpose())) *
+               kinematics.head[k1];
+  state.shaft = expOf(reach * logOf(kinematics.shaft[k1] * kinematics.shaft[k2].transpose())) *
+                kinematics.shaft[k1];
+  return state;
+}
+
+// Least squares over the `count` samples up to `last`, in time from the impact: a cubic of the
+// head centre's position (its slope at the impact is the velocity) and a quadratic of each
+// orientation's rotation vector from its value at `last`.
+ImpactState fitToImpact(const Kinematics& kinematics, double impact_s, std::size_t last,
+                        std::size_t count) {
+  const auto rows = static_cast<Eigen::Index>(count);
+  Eigen::MatrixXd cubic(rows, 4);
+  Eigen::MatrixXd centre(rows, 3);
+  Eigen::MatrixXd headRotation(rows, 3);
+  Eigen::MatrixXd shaftRotation(rows, 3);
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    const std::size_t k = last + 1 - count + static_cast<std::size_t>(i);
+    kinematics.require(k, "the impact");
+    const double tau_s = kinematics.time_s[k] - impact_s;
+    cubic.row(i) << 1.0, tau_s, tau_s * tau_s, tau_s * tau_s * tau_s;
+    centre.row(i) = kinematics.centre_m[k].transpose();
+    headRotation.row(i) = logOf(kinematics.head[k] * kinematics.head[last].transpose()).transpose();
+    shaftRotation.row(i) =
+        logOf(kinematics.shaft[k] * kinematics.shaft[last].transpose()).transpose();
+  }
+  const auto qr = cubic.colPivHouseholderQr();
+  const auto quadratic = cubic.leftCols(3).colPivHouseholderQr();
+  ImpactState state;
+  state.velocity_m_s = qr.solve(centre).row(1).transpose();
+  state.head = expOf(quadratic.solve(headRotation).row(0).transpose()) * kinematics.head[last];
+  state.shaft = expOf(quadratic.solve(shaftRotation).row(0).transpose()) * kinematics.shaft[last];
+  return state;
+}
+
 struct State {
   Eigen::Matrix3d head = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d shaft = Eigen::Matrix3d::Identity();
@@ -209,21 +264,29 @@ double extrapolateToRest(double t_rest, double t_moving, const StrokeMetricsSett
   return t_rest - (t_moving - t_rest) * rootRest / (rootMoving - rootRest);
 }
 
+/// The fastest usable sample of [first, last]; `first` when none is usable.
+std::size_t fastestSample(const Kinematics& kinematics, const std::vector<double>& speed,
+                          std::size_t first, std::size_t last) {
+  std::size_t peak = first;
+  for (std::size_t k = first; k <= last; ++k) {
+    if (kinematics.usable[k] && (!kinematics.usable[peak] || speed[k] > speed[peak])) peak = k;
+  }
+  return peak;
+}
+
 // The takeaway: walking back from the fastest backswing sample, the crossings of the moving
-// and the rest speed, extrapolated to zero speed.
+// and the rest speed, extrapolated to zero speed. Samples the walk does not reach may be
+// unusable (a marker reference starts later than the IMUs, or has gaps).
 double findTakeaway(const Kinematics& kinematics, const std::vector<double>& speed,
                     std::size_t first, std::size_t top, const StrokeMetricsSettings& settings) {
-  std::size_t peak = first;
-  for (std::size_t k = first; k <= top; ++k) {
-    kinematics.require(k, "the takeaway");
-    if (speed[k] > speed[peak]) peak = k;
-  }
-  if (!(speed[peak] >= settings.movingSpeed_m_s)) {
+  const std::size_t peak = fastestSample(kinematics, speed, first, top);
+  if (!kinematics.usable[peak] || !(speed[peak] >= settings.movingSpeed_m_s)) {
     refuse("the head never moves faster than " + std::to_string(settings.movingSpeed_m_s) +
            " m/s between the static window before and the top");
   }
   std::size_t k = peak;
-  while (k > first && speed[k] >= settings.restSpeed_m_s) --k;
+  while (k > first && kinematics.usable[k] && speed[k] >= settings.restSpeed_m_s) --k;
+  kinematics.require(k, "the takeaway");
   if (speed[k] >= settings.restSpeed_m_s) {
     refuse("the head does not rest below " + std::to_string(settings.restSpeed_m_s) +
            " m/s before its takeaway (from " + seconds(kinematics.time_s[first]) + ")");
@@ -238,17 +301,14 @@ double findTakeaway(const Kinematics& kinematics, const std::vector<double>& spe
 // The finish: the takeaway mirrored, walking forward from the fastest sample after impact.
 double findFinish(const Kinematics& kinematics, const std::vector<double>& speed,
                   std::size_t impact, std::size_t last, const StrokeMetricsSettings& settings) {
-  std::size_t peak = impact;
-  for (std::size_t k = impact; k <= last; ++k) {
-    kinematics.require(k, "the finish");
-    if (speed[k] > speed[peak]) peak = k;
-  }
-  if (!(speed[peak] >= settings.movingSpeed_m_s)) {
+  const std::size_t peak = fastestSample(kinematics, speed, impact, last);
+  if (!kinematics.usable[peak] || !(speed[peak] >= settings.movingSpeed_m_s)) {
     refuse("the head never moves faster than " + std::to_string(settings.movingSpeed_m_s) +
            " m/s after the impact");
   }
   std::size_t k = peak;
-  while (k < last && speed[k] >= settings.restSpeed_m_s) ++k;
+  while (k < last && kinematics.usable[k] && speed[k] >= settings.restSpeed_m_s) ++k;
+  kinematics.require(k, "the finish");
   if (speed[k] >= settings.restSpeed_m_s) {
     refuse("the head does not come to rest below " + std::to_string(settings.restSpeed_m_s) +
            " m/s after the impact (up to " + seconds(kinematics.time_s[last]) + ")");
@@ -309,6 +369,11 @@ StrokeMetrics computeStrokeMetrics(const model::PutterModel& model,
       !std::isfinite(settings.movingSpeed_m_s)) {
     refuse("the speeds need 0 < restSpeed_m_s < movingSpeed_m_s");
   }
+  if (settings.impactLookback_samples < 1) refuse("impactLookback_samples must be >= 1");
+  if (settings.impactFitSamples != 0 && settings.impactFitSamples < 6) {
+    refuse("impactFitSamples must be 0 or >= 6");
+  }
+  const auto lookback = static_cast<std::size_t>(settings.impactLookback_samples);
   const StrokeGeometry geometry = strokeGeometry(model);
   if (sensors.size() != model.sensors.size()) {
     refuse(std::to_string(sensors.size()) + " trajectories for a model of " +
@@ -345,7 +410,12 @@ StrokeMetrics computeStrokeMetrics(const model::PutterModel& model,
   }
 
   const std::size_t impact = nearestSample(time_s, phases.impact.time_s);
-  if (impact < 3) refuse("the impact is within three samples of the trajectories' start");
+  const std::size_t needed =
+      lookback + std::max<std::size_t>(2, static_cast<std::size_t>(settings.impactFitSamples));
+  if (impact < needed) {
+    refuse("the impact is within " + std::to_string(needed) +
+           " samples of the trajectories' start");
+  }
   const Kinematics kinematics = kinematicsOf(head, shaft, geometry, impact);
 
   const std::size_t beforeFirst = sampleAtOrBefore(time_s, phases.staticBefore.begin_s);
@@ -402,32 +472,26 @@ StrokeMetrics computeStrokeMetrics(const model::PutterModel& model,
   double highest_m = std::max({0.0, atTop.centre_m.z() - address.centre_m.z(),
                                atFinish.centre_m.z() - address.centre_m.z()});
   for (std::size_t k = 0; k < time_s.size(); ++k) {
-    if (time_s[k] < metrics.takeaway_s || time_s[k] > metrics.finish_s) continue;
-    kinematics.require(k, "the head height");
+    // A gap in a marker reference hides its samples from the maximum, nothing more.
+    if (time_s[k] < metrics.takeaway_s || time_s[k] > metrics.finish_s || !kinematics.usable[k])
+      continue;
     highest_m = std::max(highest_m, kinematics.centre_m[k].z() - address.centre_m.z());
   }
   metrics.maxHeadHeight_m = highest_m;
   metrics.faceRotationTop_rad = ground.yaw(atTop.head * geometry.faceNormal_head);
 
-  // Impact: extrapolated from the samples before the contact's sample (the contact lies in
-  // that sample's interval; the samples before it are wholly before the ball). The velocity is
-  // extrapolated as a parabola through three samples (a line would add twice the curvature of
-  // the speed's approach to its peak, about 1 % of the speed), the orientations along their
-  // last rotation.
-  const std::size_t k1 = impact - 1, k2 = impact - 2, k3 = impact - 3;
-  for (std::size_t k : {k1, k2, k3}) kinematics.require(k, "the impact");
-  const double reach =
-      (metrics.impact_s - time_s[k1]) / (time_s[k1] - time_s[k2]);  // 1 on the IMU clock
-  const Eigen::Vector3d velocity_m_s =
-      0.5 * (reach + 1.0) * (reach + 2.0) * kinematics.centre_m_s[k1] -
-      reach * (reach + 2.0) * kinematics.centre_m_s[k2] +
-      0.5 * reach * (reach + 1.0) * kinematics.centre_m_s[k3];
-  const Eigen::Matrix3d headAtImpact =
-      expOf(reach * logOf(kinematics.head[k1] * kinematics.head[k2].transpose())) *
-      kinematics.head[k1];
-  const Eigen::Matrix3d shaftAtImpact =
-      expOf(reach * logOf(kinematics.shaft[k1] * kinematics.shaft[k2].transpose())) *
-      kinematics.shaft[k1];
+  // Impact: from the samples before the contact's sample (the contact lies in that sample's
+  // interval; the samples before it are wholly before the ball), or further back by the
+  // lookback.
+  const std::size_t k1 = impact - lookback;
+  const ImpactState atImpact =
+      settings.impactFitSamples == 0
+          ? extrapolateToImpact(kinematics, metrics.impact_s, k1)
+          : fitToImpact(kinematics, metrics.impact_s, k1,
+                        static_cast<std::size_t>(settings.impactFitSamples));
+  const Eigen::Vector3d& velocity_m_s = atImpact.velocity_m_s;
+  const Eigen::Matrix3d& headAtImpact = atImpact.head;
+  const Eigen::Matrix3d& shaftAtImpact = atImpact.shaft;
   const Eigen::Vector3d horizontal(velocity_m_s.x(), velocity_m_s.y(), 0.0);
   const Eigen::Vector3d faceAtImpact = headAtImpact * geometry.faceNormal_head;
   metrics.impactHeadSpeed_m_s = velocity_m_s.norm();
@@ -445,31 +509,35 @@ StrokeMetrics computeStrokeMetrics(const model::PutterModel& model,
 
 const std::vector<StrokeMetricField>& strokeMetricFields() {
   static const std::vector<StrokeMetricField> fields = {
-      {"backswing_time_s", "Backswing time", "s", 1.0, &StrokeMetrics::backswingTime_s},
-      {"downswing_time_s", "Downswing time", "s", 1.0, &StrokeMetrics::downswingTime_s},
-      {"follow_through_time_s", "Follow-through time", "s", 1.0,
+      {"backswing_time_s", "Backswing time", "s", 1.0, 3, &StrokeMetrics::backswingTime_s},
+      {"downswing_time_s", "Downswing time", "s", 1.0, 3, &StrokeMetrics::downswingTime_s},
+      {"follow_through_time_s", "Follow-through time", "s", 1.0, 3,
        &StrokeMetrics::followThroughTime_s},
-      {"tempo_ratio", "Tempo ratio", "", 1.0, &StrokeMetrics::tempoRatio},
-      {"backswing_length_mm", "Backswing length", "mm", 1000.0, &StrokeMetrics::backswingLength_m},
-      {"follow_through_length_mm", "Follow-through length", "mm", 1000.0,
+      {"tempo_ratio", "Tempo ratio", "", 1.0, 2, &StrokeMetrics::tempoRatio},
+      {"backswing_length_mm", "Backswing length", "mm", 1000.0, 1,
+       &StrokeMetrics::backswingLength_m},
+      {"follow_through_length_mm", "Follow-through length", "mm", 1000.0, 1,
        &StrokeMetrics::followThroughLength_m},
-      {"max_head_height_mm", "Maximum head height", "mm", 1000.0, &StrokeMetrics::maxHeadHeight_m},
-      {"head_speed_impact_m_s", "Head speed at impact", "m/s", 1.0,
+      {"max_head_height_mm", "Maximum head height", "mm", 1000.0, 1,
+       &StrokeMetrics::maxHeadHeight_m},
+      {"head_speed_impact_m_s", "Head speed at impact", "m/s", 1.0, 3,
        &StrokeMetrics::impactHeadSpeed_m_s},
-      {"path_impact_deg", "Path at impact", "deg", kDeg, &StrokeMetrics::pathAngle_rad},
-      {"rise_angle_impact_deg", "Rise angle at impact", "deg", kDeg, &StrokeMetrics::riseAngle_rad},
-      {"face_angle_impact_deg", "Face angle at impact", "deg", kDeg,
+      {"path_impact_deg", "Path at impact", "deg", kDeg, 2, &StrokeMetrics::pathAngle_rad},
+      {"rise_angle_impact_deg", "Rise angle at impact", "deg", kDeg, 2,
+       &StrokeMetrics::riseAngle_rad},
+      {"face_angle_impact_deg", "Face angle at impact", "deg", kDeg, 2,
        &StrokeMetrics::faceAngleImpact_rad},
-      {"face_to_path_impact_deg", "Face to path at impact", "deg", kDeg,
+      {"face_to_path_impact_deg", "Face to path at impact", "deg", kDeg, 2,
        &StrokeMetrics::faceToPath_rad},
-      {"loft_change_impact_deg", "Loft change at impact", "deg", kDeg,
+      {"loft_change_impact_deg", "Loft change at impact", "deg", kDeg, 2,
        &StrokeMetrics::loftChange_rad},
-      {"lie_change_impact_deg", "Lie change at impact", "deg", kDeg, &StrokeMetrics::lieChange_rad},
-      {"shaft_lean_address_deg", "Shaft lean at address", "deg", kDeg,
+      {"lie_change_impact_deg", "Lie change at impact", "deg", kDeg, 2,
+       &StrokeMetrics::lieChange_rad},
+      {"shaft_lean_address_deg", "Shaft lean at address", "deg", kDeg, 2,
        &StrokeMetrics::shaftLeanAddress_rad},
-      {"shaft_lean_change_impact_deg", "Shaft lean change at impact", "deg", kDeg,
+      {"shaft_lean_change_impact_deg", "Shaft lean change at impact", "deg", kDeg, 2,
        &StrokeMetrics::shaftLeanChange_rad},
-      {"face_rotation_top_deg", "Face rotation at the top", "deg", kDeg,
+      {"face_rotation_top_deg", "Face rotation at the top", "deg", kDeg, 2,
        &StrokeMetrics::faceRotationTop_rad},
   };
   return fields;

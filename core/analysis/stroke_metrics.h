@@ -57,6 +57,18 @@ struct StrokeMetricsSettings {
   /// The head clearly moves above this speed, m/s (> restSpeed_m_s). Default 0.04: reached
   /// within a tenth of the backswing by the slowest putt.
   double movingSpeed_m_s = 0.04;
+  /// The state at impact is extrapolated from the samples before sample impact -
+  /// impactLookback_samples + 1 (>= 1). Default 1, the samples before the contact's: an IMU
+  /// sample holds nothing of later times. A marker reference needs 2: its resampling onto the
+  /// IMU clock takes its tangents from the frames on both sides, so the sample just before the
+  /// contact's already feels the ball.
+  int impactLookback_samples = 1;
+  /// 0 (default): the impact state is extrapolated through the last three samples (an
+  /// estimate is smooth). N >= 6: a least-squares cubic of the head centre's position and a
+  /// quadratic of the orientations' rotation vectors over the last N samples, evaluated at the
+  /// impact (a marker reference: each frame carries the markers' noise, which a three-sample
+  /// extrapolation over the lookback would multiply tenfold).
+  int impactFitSamples = 0;
 };
 
 /// One stroke's metrics. SI units; angles in rad. The names in brackets are those SAM
@@ -145,6 +157,7 @@ struct StrokeMetricField {
   const char* label;        ///< for people, e.g. "Face angle at impact"
   const char* displayUnit;  ///< "s", "mm", "m/s", "deg", or "" for a ratio
   double displayScale;      ///< displayed = SI value * displayScale (1000 for mm, 180/pi for deg)
+  int displayDecimals;      ///< decimals shown in the report (a tenth of a typical spread)
   double StrokeMetrics::*member;  ///< the SI value
 
   double si(const StrokeMetrics& metrics) const { return metrics.*member; }

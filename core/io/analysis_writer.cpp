@@ -147,18 +147,22 @@ nlohmann::ordered_json summaryJson(const analysis::TrialAnalysis& analysis) {
   return summary;
 }
 
-void writeTrialOutputs(const std::filesystem::path& folder,
-                       const analysis::TrialAnalysis& analysis) {
+namespace {
+/// Creates `folder` and its parents; throws WriteError naming it.
+void createFolder(const std::filesystem::path& folder) {
   std::error_code error;
   std::filesystem::create_directories(folder, error);
   if (error) throw WriteError(folder, "cannot create the folder: " + error.message());
+}
+}  // namespace
+
+void writeTrialOutputs(const std::filesystem::path& folder,
+                       const analysis::TrialAnalysis& analysis) {
+  createFolder(folder);
   for (std::size_t p = 0; p < analysis.pipelines.size(); ++p) {
     const estimation::PipelineResult& result = analysis.pipelines[p];
     const std::filesystem::path pipelineFolder = folder / result.pipeline;
-    std::filesystem::create_directories(pipelineFolder, error);
-    if (error) {
-      throw WriteError(pipelineFolder, "cannot create the folder: " + error.message());
-    }
+    createFolder(pipelineFolder);
     for (std::size_t s = 0; s < result.sensors.size(); ++s) {
       writeFileAtomically(pipelineFolder / (result.sensors[s].sensor + ".csv"),
                           formatTrajectoryCsv(outputTrajectory(analysis, p, s)));
@@ -167,11 +171,16 @@ void writeTrialOutputs(const std::filesystem::path& folder,
   writeFileAtomically(folder / "summary.json", summaryJson(analysis).dump(2) + "\n");
 }
 
+void writeMetricTables(const std::filesystem::path& folder,
+                       const std::vector<analysis::TrialMetrics>& metrics) {
+  createFolder(folder);
+  writeFileAtomically(folder / "metrics.csv", formatCsv(analysis::metricsTable(metrics)));
+  writeFileAtomically(folder / "consistency.csv", formatCsv(analysis::consistencyTable(metrics)));
+}
+
 void writeSessionTables(const std::filesystem::path& folder,
                         const std::vector<analysis::TrialAnalysis>& trials) {
-  std::error_code error;
-  std::filesystem::create_directories(folder, error);
-  if (error) throw WriteError(folder, "cannot create the folder: " + error.message());
+  createFolder(folder);
   writeFileAtomically(folder / "table.csv", formatCsv(analysis::rmseTable(trials)));
   writeFileAtomically(folder / "runtimes.csv", formatCsv(analysis::runtimeTable(trials)));
 }

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/analysis/trial_analysis.h"
+#include "core/analysis/trial_metrics.h"
 #include "core/data/trajectory.h"
 
 namespace puttkin::io {
@@ -47,5 +48,11 @@ void writeTrialOutputs(const std::filesystem::path& folder,
 /// WriteError.
 void writeSessionTables(const std::filesystem::path& folder,
                         const std::vector<analysis::TrialAnalysis>& trials);
+
+/// Writes metrics.csv (analysis::metricsTable) and consistency.csv
+/// (analysis::consistencyTable) of `metrics` into `folder` (created if needed), atomically
+/// (docs/REPORT.md). Throws WriteError.
+void writeMetricTables(const std::filesystem::path& folder,
+                       const std::vector<analysis::TrialMetrics>& metrics);
 
 }  // namespace puttkin::io

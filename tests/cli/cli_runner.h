@@ -19,11 +19,11 @@ struct ProcessResult {
   std::string err;  ///< stderr
 };
 
-ProcessResult runCli(const std::string& arguments) {
+/// Runs `program arguments` through the shell; `program` defaults to puttkin-cli.
+ProcessResult runCommand(const std::string& program, const std::string& arguments) {
   const auto errPath = std::filesystem::temp_directory_path() /
                        ("puttkin_cli_err_" + std::to_string(::getpid()) + ".txt");
-  const std::string command =
-      std::string(PUTTKIN_CLI_PATH) + " " + arguments + " 2>" + errPath.string();
+  const std::string command = program + " " + arguments + " 2>" + errPath.string();
   ProcessResult result;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) return result;
@@ -37,6 +37,10 @@ ProcessResult runCli(const std::string& arguments) {
   result.err.assign(std::istreambuf_iterator<char>(errFile), std::istreambuf_iterator<char>());
   std::filesystem::remove(errPath);
   return result;
+}
+
+ProcessResult runCli(const std::string& arguments) {
+  return runCommand(PUTTKIN_CLI_PATH, arguments);
 }
 
 std::string sample(const std::string& name) {

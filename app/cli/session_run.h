@@ -1,0 +1,31 @@
+#pragma once
+// Every trial of a session analysed on several threads, as `batch` and `report` run them:
+// one line per trial on stdout as it finishes, failures on stderr with the trial's name.
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/cli/analysis_options.h"
+#include "core/analysis/trial_analysis.h"
+#include "core/io/session_file.h"
+
+namespace puttkin::cli {
+
+struct SessionRun {
+  std::vector<analysis::TrialAnalysis> analysed;  ///< in session order, failed trials left out
+  std::size_t failed = 0;
+  std::size_t threads = 0;
+  double wall_s = 0.0;
+};
+
+/// Analyses every trial of `session` on `jobs` threads (0: all cores; never more than there
+/// are trials). With `outFolder` not empty, each trial's files (summary.json, trajectory
+/// CSVs) are written to outFolder/<trial> as soon as it is done. `command` names the
+/// caller in error lines.
+SessionRun analyseSession(const std::string& command, const io::Session& session,
+                          const ResolvedAnalysisOptions& options, double jobs,
+                          const std::filesystem::path& outFolder);
+
+}  // namespace puttkin::cli

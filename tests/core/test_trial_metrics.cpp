@@ -1,0 +1,128 @@
+// The metrics of an analysed trial for every pipeline and for the marker reference, and the
+// CSV tables of them: the reference's metrics (markers that start later than the IMUs and
+// have gaps) against the same metrics from the simulator's truth, and the tables' layout.
+
+#include "core/analysis/trial_metrics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <string>
+
+#include "core/model/putter_model_json.h"
+#include "core/sim/stroke_simulator.h"
+#include "tests/test_support.h"
+
+namespace puttkin::analysis {
+namespace {
+
+const model::PutterModel& putter() {
+  static const model::PutterModel model =
+      model::loadPutterModel(test::bundledPutterModelFile()).model;
+  return model;
+}
+
+std::vector<Trajectory> truthTrajectories(const sim::TrialTruth& truth) {
+  std::vector<Trajectory> trajectories;
+  for (const sim::SensorTruth& sensor : truth.sensors) {
+    Trajectory trajectory;
+    trajectory.time_s = truth.time_s;
+    trajectory.orientation = sensor.orientation;
+    trajectory.position_m = sensor.position_m;
+    trajectory.velocity_m_s = sensor.velocity_m_s;
+    trajectories.push_back(std::move(trajectory));
+  }
+  return trajectories;
+}
+
+TrialAnalysis analysedTrial(std::uint64_t seed) {
+  const sim::SimulatedTrial trial = sim::simulateTrial(putter(), {}, seed);
+  return analyzeTrial("trial", putter(), trial.imus, &trial.markers, {}, {"standard"});
+}
+
+TEST(TrialMetrics, TheReferenceMetricsAgreeWithTheTruth) {
+  // The simulated markers start later and stop earlier than the IMUs, with 0.3 mm noise and
+  // gaps: the metrics must come from what they cover.
+  double worstFace_deg = 0.0, worstPath_deg = 0.0, worstLength_mm = 0.0, worstSpeed = 0.0;
+  double worstDownswing_s = 0.0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const sim::SimulatedTrial trial = sim::simulateTrial(putter(), {}, seed);
+    const TrialAnalysis analysis =
+        analyzeTrial("trial", putter(), trial.imus, &trial.markers, {}, {"standard"});
+    const TrialMetrics metrics = computeTrialMetrics(analysis);
+    ASSERT_TRUE(metrics.reference.has_value());
+    ASSERT_TRUE(metrics.reference->metrics.has_value()) << metrics.reference->problem;
+    const StrokeMetrics truth =
+        computeStrokeMetrics(putter(), analysis.input.phases, truthTrajectories(trial.truth));
+    const StrokeMetrics& reference = *metrics.reference->metrics;
+    const double deg = 180.0 / 3.14159265358979323846;
+    worstFace_deg = std::max(
+        worstFace_deg, std::abs(reference.faceAngleImpact_rad - truth.faceAngleImpact_rad) * deg);
+    worstPath_deg =
+        std::max(worstPath_deg, std::abs(reference.pathAngle_rad - truth.pathAngle_rad) * deg);
+    worstLength_mm = std::max(
+        worstLength_mm, 1000.0 * std::abs(reference.backswingLength_m - truth.backswingLength_m));
+    worstSpeed = std::max(
+        worstSpeed, std::abs(reference.impactHeadSpeed_m_s / truth.impactHeadSpeed_m_s - 1.0));
+    worstDownswing_s =
+        std::max(worstDownswing_s, std::abs(reference.downswingTime_s - truth.downswingTime_s));
+  }
+  std::cout << "reference vs truth, worst of 6 trials: face " << worstFace_deg << " deg, path "
+            << worstPath_deg << " deg, backswing length " << worstLength_mm << " mm, impact speed "
+            << 100.0 * worstSpeed << " %, downswing time " << worstDownswing_s << " s\n";
+  // What markers at 100 Hz with 0.3 mm noise allow at the impact, where the state is
+  // extrapolated over the lookback (measured: face 0.63 deg, path 2.7 deg, speed 9.0 %; the
+  // lengths and times come from still or slow samples and agree to a fraction of a mm).
+  EXPECT_LT(worstFace_deg, 1.0);
+  EXPECT_LT(worstPath_deg, 4.0);
+  EXPECT_LT(worstLength_mm, 1.0);
+  EXPECT_LT(worstSpeed, 0.12);
+  EXPECT_LT(worstDownswing_s, 1e-9);  // both from the same phases
+}
+
+TEST(TrialMetrics, TablesHoldEverySourceAndTheDifferences) {
+  const TrialAnalysis analysis = analysedTrial(2);
+  const std::vector<TrialMetrics> trials = {computeTrialMetrics(analysis)};
+  EXPECT_EQ(metricSources(trials), (std::vector<std::string>{"standard", "reference"}));
+
+  const io::CsvTable table = metricsTable(trials);
+  ASSERT_EQ(table.header.size(), 2 + strokeMetricFields().size());
+  EXPECT_EQ(table.header[2], "backswing_time_s");
+  ASSERT_EQ(table.rows.size(), 3u);
+  EXPECT_EQ(table.rows[0][1], "standard");
+  EXPECT_EQ(table.rows[1][1], "reference");
+  EXPECT_EQ(table.rows[2][1], "standard-reference");
+  for (std::size_t c = 2; c < table.header.size(); ++c) {
+    const double estimate = std::stod(table.rows[0][c]);
+    const double reference = std::stod(table.rows[1][c]);
+    // Each cell has 6 significant digits.
+    EXPECT_NEAR(std::stod(table.rows[2][c]), estimate - reference,
+                1e-5 * (std::abs(estimate) + std::abs(reference)) + 1e-9)
+        << table.header[c];
+  }
+
+  const io::CsvTable consistency = consistencyTable(trials);
+  EXPECT_EQ(consistency.header, (std::vector<std::string>{"source", "metric", "unit", "mean", "std",
+                                                          "min", "max", "trials"}));
+  ASSERT_EQ(consistency.rows.size(), 2 * strokeMetricFields().size());
+  EXPECT_EQ(consistency.rows[0][3], table.rows[0][2]);  // one trial: mean = the value
+  EXPECT_EQ(consistency.rows[0][4], "");                // no spread from one trial
+  EXPECT_EQ(consistency.rows[0][7], "1");
+}
+
+TEST(TrialMetrics, ASourceWithoutMetricsSaysWhy) {
+  TrialAnalysis analysis = analysedTrial(3);
+  Trajectory& head = analysis.pipelines[0].sensors[*putter().findSensor("head")].trajectory;
+  head.valid.assign(head.size(), false);
+  const TrialMetrics metrics = computeTrialMetrics(analysis);
+  EXPECT_FALSE(metrics.pipelines[0].metrics.has_value());
+  EXPECT_NE(metrics.pipelines[0].problem.find("no valid sample"), std::string::npos)
+      << metrics.pipelines[0].problem;
+  const io::CsvTable table = metricsTable({metrics});
+  EXPECT_EQ(table.rows[0][2], "");  // unknown, not zero
+}
+
+}  // namespace
+}  // namespace puttkin::analysis
