@@ -15,6 +15,8 @@ add_library(puttkin_ui STATIC
   plots/trial_plots.h
   report/pdf_report.cpp
   report/pdf_report.h
+  report/report_exporter.cpp
+  report/report_exporter.h
   run/analysis_runner.cpp
   run/analysis_runner.h
   session/import_dialog.cpp

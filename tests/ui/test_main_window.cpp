@@ -7,6 +7,7 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QImage>
 #include <QMenuBar>
 #include <QMouseEvent>
@@ -313,6 +314,54 @@ class MainWindowTest : public QObject {
         run_ms, longestGapWhileRunning_ms, longestGapOverall_ms);
     QVERIFY2(longestGapWhileRunning_ms < 50,
              qPrintable(QStringLiteral("stalled %1 ms").arg(longestGapWhileRunning_ms)));
+  }
+
+  void exportsTheReportInAWorker() {
+    MainWindow window;
+    openSample(window);
+    window.setCheckedPipelines({QStringLiteral("standard")});
+    QSignalSpy ran(&window, &MainWindow::runFinished);
+    window.runAllTrials();
+    QVERIFY(ran.wait(60000));
+    QTemporaryDir folder;
+    const QString pdf = folder.filePath(QStringLiteral("report.pdf"));
+
+    // The event loop keeps turning while the worker writes (a 5 ms timer's longest gap).
+    QElapsedTimer clock;
+    qint64 last_ms = 0;
+    qint64 longestGap_ms = 0;
+    QTimer ticker;
+    ticker.setInterval(5);
+    QObject::connect(&ticker, &QTimer::timeout, [&] {
+      longestGap_ms = std::max(longestGap_ms, clock.elapsed() - last_ms);
+      last_ms = clock.elapsed();
+    });
+    QSignalSpy finished(&window, &MainWindow::reportFinished);
+    clock.start();
+    ticker.start();
+    QVERIFY(window.exportReport(pdf));
+    QVERIFY(window.isExportingReport());
+    QVERIFY(!window.exportReport(pdf));  // one at a time
+    QVERIFY(finished.wait(60000));
+    const qint64 export_ms = clock.elapsed();
+    ticker.stop();
+    const int pages = finished.first().at(0).toInt();
+    QVERIFY2(pages >= 1 + 22, qPrintable(finished.first().at(1).toString()));
+    QFile written(pdf);
+    QVERIFY(written.open(QIODevice::ReadOnly));
+    QCOMPARE(written.read(5), QByteArray("%PDF-"));
+    qInfo("report of 22 trials: %d pages in %lld ms; longest event-loop stall %lld ms", pages,
+          export_ms, longestGap_ms);
+    QVERIFY2(longestGap_ms < 50, qPrintable(QStringLiteral("stalled %1 ms").arg(longestGap_ms)));
+
+    // Cancel (Esc's action) stops it and leaves no file.
+    const QString cancelled = folder.filePath(QStringLiteral("cancelled.pdf"));
+    QVERIFY(window.exportReport(cancelled));
+    window.cancelRun();
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(finished.last().at(0).toInt(), 0);
+    QVERIFY(finished.last().at(1).toString().isEmpty());
+    QVERIFY(!QFile::exists(cancelled));
   }
 
   void aMalformedImportIsRefusedAndTheSessionStaysAsItWas() {

@@ -39,6 +39,7 @@
 #include "ui/model/model_panel.h"
 #include "ui/plots/session_plots.h"
 #include "ui/plots/trial_plots.h"
+#include "ui/report/report_exporter.h"
 #include "ui/run/analysis_runner.h"
 #include "ui/session/import_dialog.h"
 #include "ui/session/session_panel.h"
@@ -91,6 +92,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   document_ = new SessionDocument(this);
   undoStack_ = new QUndoStack(this);
   runner_ = new AnalysisRunner(this);
+  reportExporter_ = new ReportExporter(this);
   setAcceptDrops(true);
   setDockNestingEnabled(true);
   createPanels();
@@ -228,6 +230,15 @@ void MainWindow::createMenusAndToolbar() {
     if (!folder.isEmpty()) exportResults(folder);
   });
   exportAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+  exportReportAction_ = file->addAction(tr("Export &report (PDF)…"), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export report"), sessionFolderHint_,
+                                                      tr("PDF documents (*.pdf)"));
+    if (!path.isEmpty())
+      exportReport(path.endsWith(QLatin1String(".pdf"), Qt::CaseInsensitive)
+                       ? path
+                       : path + QStringLiteral(".pdf"));
+  });
+  exportReportAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
   file->addAction(tr("Export 3D view as &PNG…"), this, [this] {
     const QString path = QFileDialog::getSaveFileName(this, tr("Export 3D view"),
                                                       sessionFolderHint_, tr("PNG images (*.png)"));
@@ -433,6 +444,28 @@ void MainWindow::connectDocument() {
                      document_->session().trials.at(static_cast<std::size_t>(trial)).name),
                  reason));
   });
+  connect(reportExporter_, &ReportExporter::progress, this, [this](int done, int total) {
+    progressBar_->setRange(0, total);
+    progressBar_->setValue(done);
+    progressLabel_->setText(tr("Report: section %1 of %2").arg(done).arg(total));
+  });
+  connect(reportExporter_, &ReportExporter::finished, this,
+          [this](int pages, const QString& error) {
+            if (!isRunning()) progressBar_->setVisible(false);
+            if (!error.isEmpty()) {
+              progressLabel_->setText(tr("Report failed"));
+              showError(tr("Export report"), error);
+            } else if (pages == 0) {
+              progressLabel_->setText(tr("Report cancelled"));
+              log(tr("Report export cancelled; no file written"));
+            } else {
+              progressLabel_->setText(tr("Report written"));
+              log(tr("Report written: %1 (%2 pages)").arg(reportPath_).arg(pages));
+              statusBar()->showMessage(tr("Report written (%1 pages)").arg(pages), 5000);
+            }
+            updateActions();
+            emit reportFinished(pages, error);
+          });
   connect(runner_, &AnalysisRunner::finished, this, [this](bool cancelled) {
     progressBar_->setVisible(false);
     progressLabel_->setText(cancelled ? tr("Cancelled") : tr("Done"));
@@ -668,9 +701,39 @@ void MainWindow::startRun(std::vector<std::size_t> trials) {
 }
 
 void MainWindow::cancelRun() {
-  if (!isRunning()) return;
+  if (!isRunning() && !isExportingReport()) return;
   runner_->cancel();
+  reportExporter_->cancel();
   progressLabel_->setText(tr("Cancelling…"));
+}
+
+bool MainWindow::isExportingReport() const {
+  return reportExporter_->isRunning();
+}
+
+bool MainWindow::exportReport(const QString& pdfPath) {
+  if (isExportingReport()) return false;
+  ReportJob job;
+  job.session = document_->session();
+  job.sessionFile = document_->filePath().isEmpty() ? tr("(not saved)") : document_->filePath();
+  job.model = document_->model();
+  job.pdfPath = pdfPath;
+  reportPath_ = pdfPath;
+  for (const TrialState& state : document_->trials()) {
+    if (state.analysis) job.trials.push_back(state.analysis);
+  }
+  if (job.trials.empty()) {
+    showError(tr("Export report"), tr("No trial has results yet: run the pipelines first."));
+    return false;
+  }
+  const std::size_t trials = job.trials.size();
+  reportExporter_->start(std::move(job));
+  progressBar_->setVisible(true);
+  progressBar_->setRange(0, 1);  // not the busy indicator: its animation stalls the window
+  progressBar_->setValue(0);
+  progressLabel_->setText(tr("Report of %1 trial(s): preparing…").arg(trials));
+  updateActions();
+  return true;
 }
 
 bool MainWindow::exportResults(const QString& folder) {
@@ -687,11 +750,17 @@ bool MainWindow::exportResults(const QString& folder) {
       return false;
     }
     io::writeSessionTables(out, analysed);
+    std::vector<analysis::TrialMetrics> metrics;
+    for (const analysis::TrialAnalysis& trial : analysed) {
+      metrics.push_back(analysis::computeTrialMetrics(trial));
+    }
+    io::writeMetricTables(out, metrics);
   } catch (const std::exception& error) {
     showError(tr("Export results"), QString::fromLocal8Bit(error.what()));
     return false;
   }
-  log(tr("Exported %1 trial(s) to %2 (table.csv, runtimes.csv, per-trial folders)")
+  log(tr("Exported %1 trial(s) to %2 (table.csv, runtimes.csv, metrics.csv, consistency.csv, "
+         "per-trial folders)")
           .arg(analysed.size())
           .arg(folder));
   statusBar()->showMessage(tr("Exported to %1").arg(folder), 5000);
@@ -838,7 +907,8 @@ void MainWindow::updateActions() {
   const bool haveTrials = document_->trialCount() > 0;
   runTrialAction_->setEnabled(!running && sessionPanel_->currentTrial() >= 0);
   runAllAction_->setEnabled(!running && haveTrials);
-  cancelAction_->setEnabled(running);
+  cancelAction_->setEnabled(running || isExportingReport());
+  exportReportAction_->setEnabled(!isExportingReport());
 }
 
 void MainWindow::addRecentSession(const QString& path) {

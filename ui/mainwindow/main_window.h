@@ -33,6 +33,7 @@ class PlaybackBar;
 class PutterView;
 class SessionPanel;
 class SessionPlots;
+class ReportExporter;
 class SettingsPanel;
 class TrialPlots;
 
@@ -67,6 +68,11 @@ class MainWindow : public QMainWindow {
   /// Per-trial folders (summary.json, trajectory CSVs) and table.csv / runtimes.csv of every
   /// analysed trial, as `puttkin-cli batch` writes them.
   bool exportResults(const QString& folder);
+  /// Writes the PDF report (docs/REPORT.md) of every analysed trial to `pdfPath` in a worker,
+  /// with progress in the status bar and Cancel; reportFinished follows. False (message
+  /// shown) when no trial has results or an export already runs.
+  bool exportReport(const QString& pdfPath);
+  bool isExportingReport() const;
   bool export3dView(const QString& pngPath);
 
   /// Moves phase boundary `boundary` of trial `trial` to time_s (IMU clock, s), as a drag
@@ -99,6 +105,8 @@ class MainWindow : public QMainWindow {
 
  signals:
   void runFinished(bool cancelled);
+  /// pages > 0: written; 0 with `error` empty: cancelled; else why it failed.
+  void reportFinished(int pages, const QString& error);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -131,6 +139,7 @@ class MainWindow : public QMainWindow {
   SessionDocument* document_ = nullptr;
   QUndoStack* undoStack_ = nullptr;
   AnalysisRunner* runner_ = nullptr;
+  ReportExporter* reportExporter_ = nullptr;
 
   PutterView* putterView_ = nullptr;
   PlaybackBar* playbackBar_ = nullptr;
@@ -149,11 +158,13 @@ class MainWindow : public QMainWindow {
   QAction* runAllAction_ = nullptr;
   QAction* cancelAction_ = nullptr;
   QAction* exportAction_ = nullptr;
+  QAction* exportReportAction_ = nullptr;
   QActionGroup* pipelineActions_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
 
   QString lastMessage_;
+  QString reportPath_;  ///< the PDF being (or last) exported
   QString sessionFolderHint_;
   bool interactive_ = true;
   bool syncingPanels_ = false;  ///< the panels are being given the document's state
