@@ -444,10 +444,11 @@ void MainWindow::connectDocument() {
                      document_->session().trials.at(static_cast<std::size_t>(trial)).name),
                  reason));
   });
+  // Only the bar moves while the report is written: a new label text relays the status bar
+  // out, and with it the docked charts (about 30 ms a time).
   connect(reportExporter_, &ReportExporter::progress, this, [this](int done, int total) {
-    progressBar_->setRange(0, total);
+    if (progressBar_->maximum() != total) progressBar_->setRange(0, total);
     progressBar_->setValue(done);
-    progressLabel_->setText(tr("Report: section %1 of %2").arg(done).arg(total));
   });
   connect(reportExporter_, &ReportExporter::finished, this,
           [this](int pages, const QString& error) {
@@ -729,9 +730,10 @@ bool MainWindow::exportReport(const QString& pdfPath) {
   const std::size_t trials = job.trials.size();
   reportExporter_->start(std::move(job));
   progressBar_->setVisible(true);
-  progressBar_->setRange(0, 1);  // not the busy indicator: its animation stalls the window
+  // A section per trial and the summary; not the busy indicator: it animates, which stalls.
+  progressBar_->setRange(0, static_cast<int>(trials) + 1);
   progressBar_->setValue(0);
-  progressLabel_->setText(tr("Report of %1 trial(s): preparing…").arg(trials));
+  progressLabel_->setText(tr("Writing the report of %1 trial(s)…").arg(trials));
   updateActions();
   return true;
 }
