@@ -6,6 +6,7 @@
 #include <QFuture>
 #include <QObject>
 #include <QString>
+#include <QThreadPool>
 
 #include <memory>
 #include <vector>
@@ -46,6 +47,7 @@ class ReportExporter : public QObject {
  private:
   struct Shared;
   std::shared_ptr<Shared> shared_;
+  std::unique_ptr<QThreadPool> pool_;  ///< the export's own thread
   QFuture<void> future_;
   bool running_ = false;
 };
