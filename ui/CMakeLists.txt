@@ -19,6 +19,8 @@ add_library(puttkin_ui STATIC
   report/report_exporter.h
   run/analysis_runner.cpp
   run/analysis_runner.h
+  run/background_thread.cpp
+  run/background_thread.h
   session/import_dialog.cpp
   session/import_dialog.h
   session/session_document.cpp

@@ -2,53 +2,21 @@
 
 #include <QMetaObject>
 #include <QPointer>
-#include <QThreadPool>
 #include <QtConcurrent/QtConcurrentRun>
-
-#ifdef __linux__
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
-
-#include <cerrno>
-#endif
 
 #include "core/analysis/session_report.h"
 #include "core/common/run_control.h"
 #include "ui/report/pdf_report.h"
+#include "ui/run/background_thread.h"
 
 namespace puttkin::ui {
-
-namespace {
-
-constexpr int kWorkerNiceness = 10;
-
-/// Raises the calling thread's nice value by `increment` (Linux: niceness is per thread);
-/// elsewhere it does nothing. Not undone: an unprivileged thread cannot lower it again, so
-/// it is only called on the exporter's own thread, which ends with the job.
-void makeThreadNicer(int increment) {
-#ifdef __linux__
-  const auto thread = static_cast<id_t>(::syscall(SYS_gettid));
-  errno = 0;
-  const int current = ::getpriority(PRIO_PROCESS, thread);
-  if (errno == 0) ::setpriority(PRIO_PROCESS, thread, current + increment);
-#else
-  (void)increment;
-#endif
-}
-
-}  // namespace
 
 struct ReportExporter::Shared {
   CancelToken cancel;
 };
 
 ReportExporter::ReportExporter(QObject* parent)
-    : QObject(parent), shared_(std::make_shared<Shared>()), pool_(std::make_unique<QThreadPool>()) {
-  // One thread of its own, ended when the job is (its niceness goes with it).
-  pool_->setMaxThreadCount(1);
-  pool_->setExpiryTimeout(0);
-}
+    : QObject(parent), shared_(std::make_shared<Shared>()), pool_(makeBackgroundPool()) {}
 
 ReportExporter::~ReportExporter() {
   shared_->cancel.requestCancel();
@@ -74,10 +42,7 @@ bool ReportExporter::start(ReportJob job) {
           },
           Qt::QueuedConnection);
     };
-    // The window before the report: on a busy machine (2 cores, a build beside) the painter
-    // must not take the GUI thread's turn (measured: stalls of 45-91 ms became 24-43 ms). A
-    // nicer thread still progresses, unlike QThread::IdlePriority.
-    makeThreadNicer(kWorkerNiceness);
+    yieldToTheGuiThread();
     int pages = 0;
     QString error;
     try {
