@@ -157,9 +157,10 @@ void MainWindow::createPanels() {
   addDock(tr("Log"), QStringLiteral("logDock"), logView_, Qt::BottomDockWidgetArea);
 
   progressLabel_ = new QLabel(this);
-  // A fixed width: a label that grows with its text relayouts (and repaints) the status bar
-  // on every progress report.
-  progressLabel_->setFixedWidth(600);
+  // A fixed size (width and height): a label whose size may change asks its layout to redo
+  // the status bar, and the window with its docked charts, on every progress report (about
+  // 30 ms on the GUI thread each time).
+  progressLabel_->setFixedSize(600, progressLabel_->sizeHint().height());
   progressLabel_->setTextFormat(Qt::PlainText);
   progressBar_ = new QProgressBar(this);
   progressBar_->setMaximumWidth(260);
