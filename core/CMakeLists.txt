@@ -21,6 +21,8 @@ add_library(puttkin_core STATIC
   data/marker_recording.h
   data/provenance.h
   data/recordings.cpp
+  estimation/fused_smoother.cpp
+  estimation/fused_smoother.h
   estimation/madgwick.cpp
   estimation/madgwick.h
   common/resources.cpp

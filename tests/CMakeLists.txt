@@ -13,6 +13,7 @@ add_executable(puttkin_core_tests
   core/test_csv_table_writer.cpp
   core/test_file_format.cpp
   core/test_frame_alignment.cpp
+  core/test_fused_smoother.cpp
   core/test_imu_timebase.cpp
   core/test_imu_writers.cpp
   core/test_madgwick.cpp
@@ -21,6 +22,7 @@ add_executable(puttkin_core_tests
   core/test_marker_reference.cpp
   core/test_numeric_table_reader.cpp
   core/test_phase_segmentation.cpp
+  core/pipeline_scoring.h
   core/test_pipelines.cpp
   core/test_putter_model.cpp
   core/test_putter_model_json.cpp

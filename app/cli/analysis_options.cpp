@@ -17,8 +17,8 @@ AnalysisOptions declareAnalysisOptions(OptionParser& parser) {
   options.model = parser.text("--model", "FILE", "putter model (default: bundled blade putter)");
   options.staticCapture =
       parser.text("--static", "FILE", "static marker capture: calibrate the model from it first");
-  options.pipelines = parser.text("--pipelines", "LIST",
-                                  "comma-separated pipelines (default standard,partial,proposed)");
+  options.pipelines = parser.text(
+      "--pipelines", "LIST", "comma-separated pipelines (default standard,partial,proposed,fused)");
   options.settings =
       parser.text("--settings", "FILE", "settings file (puttkin-settings/1; docs/SETTINGS.md)");
   options.rate_hz =
@@ -56,7 +56,7 @@ ResolvedAnalysisOptions resolveAnalysisOptions(
       const auto& known = estimation::pipelineNames();
       if (std::find(known.begin(), known.end(), name) == known.end()) {
         throw std::invalid_argument("unknown pipeline '" + name +
-                                    "' (known: standard, partial, proposed)");
+                                    "' (known: standard, partial, proposed, fused)");
       }
       resolved.pipelines.push_back(name);
     }

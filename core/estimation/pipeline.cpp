@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/estimation/fused_smoother.h"
 #include "core/estimation/sensor_pass.h"
 #include "core/estimation/sqp_optimiser.h"
 #include "core/estimation/strapdown.h"
@@ -248,7 +249,7 @@ const char* toString(PipelineStatus status) {
 }
 
 const std::vector<std::string>& pipelineNames() {
-  static const std::vector<std::string> names = {"standard", "partial", "proposed"};
+  static const std::vector<std::string> names = {"standard", "partial", "proposed", "fused"};
   return names;
 }
 
@@ -259,6 +260,7 @@ PipelineResult runPipeline(const std::string& name, const EstimationInput& input
     throw std::invalid_argument("pipeline settings: " + problem);
   }
   checkInput(input);
+  if (name == "fused") return runFusedSmoother(input, settings, control);
   PipelineResult result;
   result.pipeline = name;
   std::vector<SensorParameters<double>> parameters;
@@ -286,7 +288,7 @@ PipelineResult runPipeline(const std::string& name, const EstimationInput& input
     result.constraints = std::move(solved.constraints);
   } else {
     throw std::invalid_argument("unknown pipeline '" + name +
-                                "' (known: standard, partial, proposed)");
+                                "' (known: standard, partial, proposed, fused)");
   }
   const StrokeProblem atResult(input, settings, parameters, FreeParameters{false, false, false},
                                false);

@@ -9,6 +9,9 @@
 //    objective, bounds only.
 //  - "proposed": beta, gyro and accelerometer bias per IMU (7 each, 14 for two IMUs), the
 //    same objective, bounds and the thesis' constraints (pipeline_settings.h), by SQP.
+//  - "fused": not a filter but a batch smoother of the whole trial over all IMUs on one rigid
+//    putter, with the biases and the mount of every sensor relative to the first, by Ceres
+//    from the proposed result (fused_smoother.h).
 //
 // Objective (thesis section 3.3.2): J = mean over samples of angle(R_1 R_1k, R_k)^2 for every
 // IMU k > 1, with R_1k the model's rotation of sensor k into sensor 1 (the first model
@@ -85,6 +88,16 @@ struct SensorEstimate {
   Trajectory trajectory;
 };
 
+/// How far one sensor's mount on the putter is from the model's, relative to the first model
+/// sensor (whose own mount no IMU data can see): what the fused smoother estimates.
+struct MountCorrection {
+  std::string sensor;
+  /// Rotation vector d, deg, in the sensor's frame: R_sensorToLink' = R_sensorToLink Exp(d).
+  Eigen::Vector3d rotation_deg = Eigen::Vector3d::Zero();
+  /// Change of the sensor's origin, m, in the first model sensor's frame.
+  Eigen::Vector3d leverArm_m = Eigen::Vector3d::Zero();
+};
+
 struct PipelineResult {
   std::string pipeline;
   PipelineStatus status = PipelineStatus::Failed;
@@ -93,16 +106,19 @@ struct PipelineResult {
   double objective_deg2 = 0.0;                ///< J at the returned parameters
   std::vector<ConstraintReport> constraints;  ///< enabled constraint groups (proposed only)
   double maxViolation = 0.0;  ///< largest violation as a fraction of its band's width
-  int evaluations = 0;        ///< objective + gradient evaluations
+  int evaluations = 0;        ///< objective + gradient evaluations (fused: iterations)
   double runtime_s = 0.0;
+  /// Fused only (empty for the others): every sensor after the first, model order.
+  std::vector<MountCorrection> mountCorrections;
 };
 
 /// The pipelines this build offers, in the order they are usually run: "standard",
-/// "partial", "proposed".
+/// "partial", "proposed", "fused".
 const std::vector<std::string>& pipelineNames();
 
 /// Runs pipeline `name` on `input`. Progress goes to control.progress on this thread; a
-/// cancel request stops it within one evaluation (milliseconds). Throws std::invalid_argument
+/// cancel request stops it within one evaluation (milliseconds; fused: within one Ceres
+/// iteration, tens of milliseconds). Throws std::invalid_argument
 /// for an unknown name, invalid settings (findProblem) or input (counts, alignment).
 PipelineResult runPipeline(const std::string& name, const EstimationInput& input,
                            const PipelineSettings& settings, const RunControl& control = {});

@@ -77,6 +77,23 @@ std::string findProblem(const PipelineSettings& settings) {
   if (!(optimiser.constraintBlock_s >= 0.0 && std::isfinite(optimiser.constraintBlock_s))) {
     return "optimiser.constraintBlock_s: must be finite and >= 0";
   }
+  const FusedSettings& fused = settings.fused;
+  const auto positive = [](double value) { return value > 0.0 && std::isfinite(value); };
+  const auto nonNegative = [](double value) { return value >= 0.0 && std::isfinite(value); };
+  if (!positive(fused.gyroNoiseDensity_rad_s_rtHz) || !positive(fused.accNoiseDensity_m_s2_rtHz) ||
+      !positive(fused.staticVelocitySigma_m_s) || !positive(fused.staticRateSigma_rad_s) ||
+      !positive(fused.accBiasPriorSigma_m_s2) || !positive(fused.mountRotationPriorSigma_rad) ||
+      !positive(fused.axisAlignmentSigma_rad) || !positive(fused.heightBandSigma_m) ||
+      !positive(fused.impactHuberScale)) {
+    return "fused: noise densities, sigmas and the Huber scale must be finite and > 0";
+  }
+  if (!nonNegative(fused.gyroScaleError) || !nonNegative(fused.accScaleError) ||
+      !nonNegative(fused.leverArmPriorSigma_m) || !nonNegative(fused.impactWindow_s) ||
+      !nonNegative(fused.functionTolerance)) {
+    return "fused: scale errors, leverArmPriorSigma_m, impactWindow_s and functionTolerance must "
+           "be finite and >= 0";
+  }
+  if (fused.maxIterations <= 0) return "fused.maxIterations: must be > 0";
   return {};
 }
 

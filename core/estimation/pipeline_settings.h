@@ -120,7 +120,66 @@ struct OptimiserSettings {
   double constraintBlock_s = 0.1;
 };
 
-/// Everything the standard, partial and proposed pipelines read.
+/// The fused smoother (fused_smoother.h, docs/FUSED_SMOOTHER.md). It also reads
+/// gyroIntegration, swing.height_m and swing.sensor. Each sigma is one standard deviation of
+/// its residual; what the sensors measure is weighted by their noise densities, what they do
+/// not (rest, priors) by how well it is known.
+struct FusedSettings {
+  /// Gyroscope white-noise density, rad/s/sqrt(Hz) (> 0). A sample is an interval mean, so its
+  /// sigma is density * sqrt(rate). Default 1.75e-4 (0.01 deg/s/sqrt(Hz), the MTw datasheet).
+  double gyroNoiseDensity_rad_s_rtHz = 1.75e-4;
+  /// Accelerometer white-noise density, m/s^2/sqrt(Hz) (> 0). Default 1.96e-3 (200 ug/sqrt(Hz),
+  /// the MTw datasheet).
+  double accNoiseDensity_m_s2_rtHz = 1.96e-3;
+  /// Scale-factor error of the gyroscope, a fraction (>= 0): each gyro residual's sigma is the
+  /// root sum of squares of the noise and this times the measured |w|. Default 0.001 (the
+  /// MTw's 0.1 %): at a swing's 3 rad/s it is twice the noise.
+  double gyroScaleError = 0.001;
+  /// The same for the accelerometer, on the measured |f| (gravity included). Default 0.001.
+  double accScaleError = 0.001;
+  /// Sigma of the prior of the rotation of each gyroscope's and accelerometer's axes within
+  /// its housing, per axis, rad (> 0). Default 0.00175 (0.1 deg, the MTw's alignment error).
+  double axisAlignmentSigma_rad = 0.00175;
+  /// Sigma of the reference sensor's zero velocity at every sample of both static windows,
+  /// m/s (> 0). Default 0.003: a still hand trembles at a few mm/s (METHOD section 11).
+  double staticVelocitySigma_m_s = 0.003;
+  /// Sigma of its zero body rate over every interval of both static windows, rad/s (> 0).
+  /// Default 0.005: tremor of a few mm/s about a pivot a metre away, with margin.
+  double staticRateSigma_rad_s = 0.005;
+  /// Sigma of the prior of every accelerometer bias about zero, per axis, m/s^2 (> 0). Default
+  /// 0.05 (5 mg), a few times a calibrated MTw's residual: two static orientations do not
+  /// observe all of it.
+  double accBiasPriorSigma_m_s2 = 0.05;
+  /// Sigma of the prior of each sensor's mount rotation about the model's, per axis, rad
+  /// (> 0). Default 0.026 (1.5 deg): taped plates sit 0.5-1 deg off, relative to each other up
+  /// to about 2 deg.
+  double mountRotationPriorSigma_rad = 0.026;
+  /// Sigma of the prior of each sensor's lever-arm change, per axis, m (>= 0; 0 holds the
+  /// model's lever arm). Default 0: a calibrated model's lever arm is known to about a
+  /// millimetre, and the data observe it weakly (through the rotational terms of the head's
+  /// specific force, against its accelerometer bias). On the 22 simulated trials of the
+  /// sample session a sigma of 0.005 found changes of 2-5 mm where the truth has none and
+  /// raised the swing position RMSE medians from 1.8 / 2.2 mm to 2.8 / 2.3 mm.
+  double leverArmPriorSigma_m = 0.0;
+  /// Softness of the swing height band (swing.height_m), m (> 0): a sample this far outside
+  /// the band costs one unit. Default 0.05: a guard against gross drift, not a measurement.
+  /// The band is not exact (a head with forward shaft lean at address passes up to about 8 mm
+  /// below its address height at the bottom of the stroke, simulated): at 0.005 the band pulled
+  /// perfect-sensor estimates 5 mm and 0.17 deg off, at 0.05 by less than 0.5 mm.
+  double heightBandSigma_m = 0.05;
+  /// The accelerometer and gyroscope residuals from one sample before the impact to this long
+  /// after it get a Huber loss, s (>= 0). Default 0.06: the head's ring decays in 12 ms, five
+  /// time constants.
+  double impactWindow_s = 0.06;
+  /// Where the Huber loss turns linear, in sigmas (> 0). Default 3.
+  double impactHuberScale = 3.0;
+  /// Ceres iterations at most (> 0). Default 50.
+  int maxIterations = 50;
+  /// Stop when an iteration lowers the cost by less than this fraction (>= 0). Default 1e-9.
+  double functionTolerance = 1e-9;
+};
+
+/// Everything the pipelines read.
 struct PipelineSettings {
   PhaseSegmentationSettings phases;
   /// How Madgwick propagates between samples (madgwick.h). Default IntervalMean (MTw).
@@ -138,6 +197,7 @@ struct PipelineSettings {
   SwingPhaseConstraints swing;
   ObjectiveSettings objective;
   OptimiserSettings optimiser;
+  FusedSettings fused;
 };
 
 /// The first problem with `settings`, or an empty string: ranges with lower > upper,

@@ -127,6 +127,14 @@ nlohmann::ordered_json summaryJson(const analysis::TrialAnalysis& analysis) {
                                       {"maximum", number(c.maximum)},
                                       {"violation", number(c.violation)}});
     }
+    if (!result.mountCorrections.empty()) {
+      entry["mountCorrections"] = nlohmann::ordered_json::array();
+      for (const estimation::MountCorrection& c : result.mountCorrections) {
+        entry["mountCorrections"].push_back({{"sensor", c.sensor},
+                                             {"rotation_deg", vector3(c.rotation_deg)},
+                                             {"leverArm_m", vector3(c.leverArm_m)}});
+      }
+    }
     nlohmann::ordered_json sensors = nlohmann::ordered_json::object();
     for (std::size_t s = 0; s < result.sensors.size(); ++s) {
       const estimation::SensorEstimate& estimate = result.sensors[s];

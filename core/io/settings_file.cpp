@@ -198,6 +198,25 @@ void visitFields(V& v, estimation::OptimiserSettings& s) {
 }
 
 template <typename V>
+void visitFields(V& v, estimation::FusedSettings& s) {
+  v.field("gyroNoiseDensity_rad_s_rtHz", s.gyroNoiseDensity_rad_s_rtHz, Range::Positive);
+  v.field("accNoiseDensity_m_s2_rtHz", s.accNoiseDensity_m_s2_rtHz, Range::Positive);
+  v.field("gyroScaleError", s.gyroScaleError, Range::NonNegative);
+  v.field("accScaleError", s.accScaleError, Range::NonNegative);
+  v.field("axisAlignmentSigma_rad", s.axisAlignmentSigma_rad, Range::Positive);
+  v.field("staticVelocitySigma_m_s", s.staticVelocitySigma_m_s, Range::Positive);
+  v.field("staticRateSigma_rad_s", s.staticRateSigma_rad_s, Range::Positive);
+  v.field("accBiasPriorSigma_m_s2", s.accBiasPriorSigma_m_s2, Range::Positive);
+  v.field("mountRotationPriorSigma_rad", s.mountRotationPriorSigma_rad, Range::Positive);
+  v.field("leverArmPriorSigma_m", s.leverArmPriorSigma_m, Range::NonNegative);
+  v.field("heightBandSigma_m", s.heightBandSigma_m, Range::Positive);
+  v.field("impactWindow_s", s.impactWindow_s, Range::NonNegative);
+  v.field("impactHuberScale", s.impactHuberScale, Range::Positive);
+  v.field("maxIterations", s.maxIterations, Range::Positive);
+  v.field("functionTolerance", s.functionTolerance, Range::NonNegative);
+}
+
+template <typename V>
 void visitFields(V& v, estimation::PipelineSettings& s) {
   v.field("phases", s.phases);
   v.field("gyroIntegration", s.gyroIntegration);
@@ -208,6 +227,7 @@ void visitFields(V& v, estimation::PipelineSettings& s) {
   v.field("swing", s.swing);
   v.field("objective", s.objective);
   v.field("optimiser", s.optimiser);
+  v.field("fused", s.fused);
 }
 
 template <typename V>

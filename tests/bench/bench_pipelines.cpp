@@ -1,7 +1,7 @@
-// Pipeline speed (issue 4). Target: proposed pipeline, two IMUs, a 6 s trial at 100 Hz,
-// median <= 0.2 s. Also where the time goes: one filter + strapdown pass with Jets (what
-// every evaluation runs per IMU), one evaluation of objective, constraints and all their
-// derivatives, and each pipeline whole.
+// Pipeline speed (issues 4 and 7). Targets, two IMUs, a 6 s trial at 100 Hz: proposed
+// pipeline median <= 0.2 s; fused smoother (its proposed start included) <= 1 s. Also where
+// the time goes: one filter + strapdown pass with Jets (what every evaluation runs per IMU),
+// one evaluation of objective, constraints and all their derivatives, and each pipeline whole.
 // Run: build/release/tests/bench/puttkin_bench_pipelines --benchmark_repetitions=7
 
 #include <benchmark/benchmark.h>
@@ -77,5 +77,7 @@ void BM_Pipeline(benchmark::State& state, const std::string& name) {
 BENCHMARK_CAPTURE(BM_Pipeline, standard, std::string("standard"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Pipeline, partial, std::string("partial"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Pipeline, proposed, std::string("proposed"))->Unit(benchmark::kMillisecond);
+// evaluations = the smoother's Ceres iterations.
+BENCHMARK_CAPTURE(BM_Pipeline, fused, std::string("fused"))->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -65,7 +65,7 @@ TEST(CliAnalyze, WritesTheDocumentedSummaryAndTrajectories) {
   }
   EXPECT_GT(summary["phases"]["impact_s"].get<double>(), summary["phases"]["top_s"].get<double>());
   const std::size_t samples = summary["imu"]["samples"].get<std::size_t>();
-  for (const char* pipeline : {"standard", "partial", "proposed"}) {
+  for (const char* pipeline : {"standard", "partial", "proposed", "fused"}) {
     SCOPED_TRACE(pipeline);
     const nlohmann::json& entry = summary["pipelines"][pipeline];
     EXPECT_GE(entry["runtime_s"].get<double>(), 0.0);
@@ -93,6 +93,13 @@ TEST(CliAnalyze, WritesTheDocumentedSummaryAndTrajectories) {
       EXPECT_NEAR(norm, 1.0, 1e-9);
     }
   }
+  // Only the fused smoother estimates the head's mount (added to the summary in issue 7).
+  EXPECT_FALSE(summary["pipelines"]["proposed"].contains("mountCorrections"));
+  const nlohmann::json& corrections = summary["pipelines"]["fused"]["mountCorrections"];
+  ASSERT_EQ(corrections.size(), 1u);
+  EXPECT_EQ(corrections[0]["sensor"], "head");
+  EXPECT_EQ(corrections[0]["rotation_deg"].size(), 3u);
+  EXPECT_EQ(corrections[0]["leverArm_m"].size(), 3u);
   // The proposed pipeline's reason to exist, on this trial.
   EXPECT_LT(summary["pipelines"]["proposed"]["sensors"]["head"]["rmse"]["position_m"]["swing"]
                 .get<double>(),
@@ -126,10 +133,10 @@ TEST(CliAnalyze, BadInputIsAClearErrorAndWritesNothing) {
                   out.string());
   EXPECT_EQ(result.exitCode, 1);
   EXPECT_NE(result.err.find("/nonexistent/a.txt"), std::string::npos) << result.err;
-  result = runCli("analyze " + trialArguments("trial_01") + " --pipelines standard,fused --out " +
+  result = runCli("analyze " + trialArguments("trial_01") + " --pipelines standard,kalman --out " +
                   out.string());
   EXPECT_EQ(result.exitCode, 1);
-  EXPECT_NE(result.err.find("unknown pipeline 'fused'"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("unknown pipeline 'kalman'"), std::string::npos) << result.err;
   result = runCli("analyze --imu shaft --out " + out.string());
   EXPECT_EQ(result.exitCode, 2);
   EXPECT_FALSE(std::filesystem::exists(out));
@@ -146,11 +153,11 @@ TEST(CliBatch, RunsEveryTrialAndWritesTheTables) {
   ASSERT_FALSE(table.empty());
   EXPECT_EQ(table[0], (std::vector<std::string>{"pipeline", "sensor", "metric", "phase", "mean",
                                                 "std", "median", "trials"}));
-  // 3 pipelines x (2 sensors x 3 metrics x 2 phases + runtime).
-  EXPECT_EQ(table.size(), 1u + 3u * (2u * 3u * 2u + 1u));
+  // 4 pipelines x (2 sensors x 3 metrics x 2 phases + runtime).
+  EXPECT_EQ(table.size(), 1u + 4u * (2u * 3u * 2u + 1u));
   for (std::size_t r = 1; r < table.size(); ++r) EXPECT_EQ(table[r][7], "3") << r;
   const auto runtimes = readCsv(out / "runtimes.csv");
-  EXPECT_EQ(runtimes.size(), 1u + 3u * 3u);
+  EXPECT_EQ(runtimes.size(), 1u + 3u * 4u);
   for (int t = 1; t <= 3; ++t) {
     const std::string name = "trial_0" + std::to_string(t);
     EXPECT_TRUE(std::filesystem::exists(out / name / "summary.json")) << name;

@@ -80,6 +80,21 @@ void expectSameSettings(const io::AnalysisSettings& actual, const io::AnalysisSe
   PUTTKIN_EXPECT_SAME(estimation.optimiser.feasibilityTolerance);
   PUTTKIN_EXPECT_SAME(estimation.optimiser.violationPenalty);
   PUTTKIN_EXPECT_SAME(estimation.optimiser.constraintBlock_s);
+  PUTTKIN_EXPECT_SAME(estimation.fused.gyroNoiseDensity_rad_s_rtHz);
+  PUTTKIN_EXPECT_SAME(estimation.fused.accNoiseDensity_m_s2_rtHz);
+  PUTTKIN_EXPECT_SAME(estimation.fused.gyroScaleError);
+  PUTTKIN_EXPECT_SAME(estimation.fused.accScaleError);
+  PUTTKIN_EXPECT_SAME(estimation.fused.axisAlignmentSigma_rad);
+  PUTTKIN_EXPECT_SAME(estimation.fused.staticVelocitySigma_m_s);
+  PUTTKIN_EXPECT_SAME(estimation.fused.staticRateSigma_rad_s);
+  PUTTKIN_EXPECT_SAME(estimation.fused.accBiasPriorSigma_m_s2);
+  PUTTKIN_EXPECT_SAME(estimation.fused.mountRotationPriorSigma_rad);
+  PUTTKIN_EXPECT_SAME(estimation.fused.leverArmPriorSigma_m);
+  PUTTKIN_EXPECT_SAME(estimation.fused.heightBandSigma_m);
+  PUTTKIN_EXPECT_SAME(estimation.fused.impactWindow_s);
+  PUTTKIN_EXPECT_SAME(estimation.fused.impactHuberScale);
+  PUTTKIN_EXPECT_SAME(estimation.fused.maxIterations);
+  PUTTKIN_EXPECT_SAME(estimation.fused.functionTolerance);
   PUTTKIN_EXPECT_SAME(validation.reference.mode);
   PUTTKIN_EXPECT_SAME(validation.reference.maxFitRms_m);
   PUTTKIN_EXPECT_SAME(validation.reference.minMarkers);
@@ -97,7 +112,7 @@ void expectSameSettings(const io::AnalysisSettings& actual, const io::AnalysisSe
 
 /// Keys the file holds: "format" and one leaf per field expectSameSettings() compares. A new
 /// field must be added there, in changedSettings() and in docs/SETTINGS.md.
-constexpr std::size_t kLeafCount = 53;
+constexpr std::size_t kLeafCount = 68;
 
 /// Valid settings with every field away from its default (values that need many digits
 /// where a double can hold them).
@@ -133,6 +148,21 @@ io::AnalysisSettings changedSettings() {
   s.estimation.optimiser.feasibilityTolerance = 2e-3;
   s.estimation.optimiser.violationPenalty = 3.0;
   s.estimation.optimiser.constraintBlock_s = 0.05;
+  s.estimation.fused.gyroNoiseDensity_rad_s_rtHz = 3e-4;
+  s.estimation.fused.accNoiseDensity_m_s2_rtHz = 0.0025;
+  s.estimation.fused.gyroScaleError = 0.0;
+  s.estimation.fused.accScaleError = 0.003;
+  s.estimation.fused.axisAlignmentSigma_rad = 0.0035;
+  s.estimation.fused.staticVelocitySigma_m_s = 0.004;
+  s.estimation.fused.staticRateSigma_rad_s = 0.006;
+  s.estimation.fused.accBiasPriorSigma_m_s2 = 0.04;
+  s.estimation.fused.mountRotationPriorSigma_rad = 0.035;
+  s.estimation.fused.leverArmPriorSigma_m = 0.004;
+  s.estimation.fused.heightBandSigma_m = 0.02;
+  s.estimation.fused.impactWindow_s = 0.08;
+  s.estimation.fused.impactHuberScale = 2.5;
+  s.estimation.fused.maxIterations = 80;
+  s.estimation.fused.functionTolerance = 1e-8;
   s.validation.reference.mode = ReferenceMode::PlateOnly;
   s.validation.reference.maxFitRms_m = 0.0031234567890123;
   s.validation.reference.minMarkers = 4;
@@ -240,7 +270,7 @@ TEST(SettingsFile, DefaultsRoundTripFieldByField) {
   EXPECT_EQ(estimationKeys,
             (std::vector<std::string>{"phases", "gyroIntegration", "standardBeta_rad_s",
                                       "startBeta_rad_s", "bounds", "staticPhases", "swing",
-                                      "objective", "optimiser"}))
+                                      "objective", "optimiser", "fused"}))
       << "the order of PipelineSettings";
   EXPECT_EQ(json["estimation"]["startBeta_rad_s"], 0.0);
   EXPECT_EQ(json["estimation"]["objective"], Json({{"relativeOrientationSigma_deg", 0.1},

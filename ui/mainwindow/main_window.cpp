@@ -82,7 +82,8 @@ QColor pipelineColour(const std::string& pipeline) {
   if (pipeline == "standard") return QColor(90, 110, 160);
   if (pipeline == "partial") return QColor(230, 140, 30);
   if (pipeline == "proposed") return QColor(40, 170, 80);
-  return QColor(150, 60, 170);
+  if (pipeline == "fused") return QColor(126, 87, 194);
+  return QColor(0, 151, 167);
 }
 
 }  // namespace

@@ -571,10 +571,10 @@ QColor pipelineColour(const QString& pipeline, int position) {
   if (pipeline == QLatin1String("standard")) return QColor(0x5B, 0x7A, 0x99);
   if (pipeline == QLatin1String("partial")) return QColor(0xE6, 0x7E, 0x22);
   if (pipeline == QLatin1String("proposed")) return QColor(0x2E, 0x9E, 0x4F);
-  // Apart from the three above and from black (the reference) and the cursor's magenta.
-  static const QColor kPalette[] = {QColor(0x7E, 0x57, 0xC2), QColor(0x00, 0x97, 0xA7),
-                                    QColor(0x8D, 0x6E, 0x63), QColor(0xC6, 0x28, 0x28),
-                                    QColor(0x9E, 0x9D, 0x24)};
+  if (pipeline == QLatin1String("fused")) return QColor(0x7E, 0x57, 0xC2);
+  // Apart from the four above and from black (the reference) and the cursor's magenta.
+  static const QColor kPalette[] = {QColor(0x00, 0x97, 0xA7), QColor(0x8D, 0x6E, 0x63),
+                                    QColor(0xC6, 0x28, 0x28), QColor(0x9E, 0x9D, 0x24)};
   constexpr int kPaletteSize = static_cast<int>(sizeof(kPalette) / sizeof(kPalette[0]));
   return kPalette[((position % kPaletteSize) + kPaletteSize) % kPaletteSize];
 }

@@ -238,6 +238,62 @@ SettingsFieldTable buildTable() {
            "Per-sample bounds (speed, height) are checked as the extreme of each block of this "
            "duration; 0: one row per sample.");
 
+  t.group("Fused smoother");
+  t.caption("sensor errors");
+  t.number(PUTTKIN_NUMBER_FIELD(estimation.fused.gyroNoiseDensity_rad_s_rtHz), "gyro noise",
+           "rad/s/\u221aHz", {0.0, 1.0, 6, 0.00001},
+           "Gyroscope white-noise density (> 0); a sample's sigma is density x sqrt(rate). MTw: "
+           "0.01 deg/s/\u221aHz.");
+  t.number(PUTTKIN_NUMBER_FIELD(estimation.fused.accNoiseDensity_m_s2_rtHz), "acc noise",
+           "m/s\u00b2/\u221aHz", {0.0, 1.0, 5, 0.0001},
+           "Accelerometer white-noise density (> 0). MTw: 200 \u00b5g/\u221aHz.");
+  t.number(PUTTKIN_NUMBER_FIELD(estimation.fused.gyroScaleError), "gyro scale error", "",
+           {0.0, 1.0, 4, 0.0001},
+           "Scale-factor error, a fraction (>= 0): adds this times |w| to each gyro residual's "
+           "sigma.");
+  t.number(PUTTKIN_NUMBER_FIELD(estimation.fused.accScaleError), "acc scale error", "",
+           {0.0, 1.0, 4, 0.0001},
+           "Scale-factor error, a fraction (>= 0): adds this times |f| to each accelerometer "
+           "residual's sigma.");
+  t.number(PUTTKIN_NUMBER_FIELD(estimation.fused.axisAlignmentSigma_rad), "axis alignment \u03c3",
+           "rad", {0.0, 1.0, 5, 0.0001},
+           "Prior sigma (> 0) of each gyroscope's and accelerometer's axes within its housing "
+           "(MTw: 0.1 deg).");
+  t.caption("rest and priors");
+  t.number(PUTTKIN_NUMBER_FIELD(estimation.fused.staticVelocitySigma_m_s), "static velocity \u03c3",
+           kMPerS, {0.0, 1.0, 4, 0.0005},
+           "Sigma (> 0) of the zero velocity in the static windows: a still hand trembles at a "
+           "few mm/s.");
+  t.number(PUTTKIN_NUMBER_FIELD(estimation.fused.staticRateSigma_rad_s), "static rate \u03c3",
+           kRadPerS, {0.0, 1.0, 4, 0.0005},
+           "Sigma (> 0) of the zero body rate in the static windows.");
+  t.number(PUTTKIN_NUMBER_FIELD(estimation.fused.accBiasPriorSigma_m_s2), "acc bias \u03c3",
+           kMPerS2, {0.0, 10.0, 3, 0.005},
+           "Prior sigma (> 0) of every accelerometer bias about zero, per axis.");
+  t.number(PUTTKIN_NUMBER_FIELD(estimation.fused.mountRotationPriorSigma_rad), "mount \u03c3",
+           "rad", {0.0, 1.0, 4, 0.001},
+           "Prior sigma (> 0) of each sensor's mount rotation about the model's (taped plates "
+           "sit 0.5-1 deg off).");
+  t.number(PUTTKIN_NUMBER_FIELD(estimation.fused.leverArmPriorSigma_m), "lever arm \u03c3", kMetre,
+           {0.0, 1.0, 4, 0.0005},
+           "Prior sigma (>= 0) of each sensor's lever-arm change; 0 (the default) holds the "
+           "model's: the data observe it weakly.");
+  t.number(PUTTKIN_NUMBER_FIELD(estimation.fused.heightBandSigma_m), "height band \u03c3", kMetre,
+           {0.0, 10.0, 3, 0.005},
+           "Softness (> 0) of the swing height band: a guard against drift, not a measurement.");
+  t.caption("impact and solver");
+  t.number(PUTTKIN_NUMBER_FIELD(estimation.fused.impactWindow_s), "impact window", kSecond,
+           {0.0, 10.0, 3, 0.01},
+           "Sensor residuals from one sample before the impact to this long after it get a "
+           "Huber loss (>= 0): the head's ring is not motion.");
+  t.number(PUTTKIN_NUMBER_FIELD(estimation.fused.impactHuberScale), "Huber scale", "\u03c3",
+           {0.0, 100.0, 2, 0.5}, "Where the impact's Huber loss turns linear, in sigmas (> 0).");
+  t.integer(PUTTKIN_NUMBER_FIELD(estimation.fused.maxIterations), "max iterations", 1.0, 1e6, 10.0,
+            "Ceres iterations at most.");
+  t.number(PUTTKIN_NUMBER_FIELD(estimation.fused.functionTolerance), "cost tol.", "",
+           {0.0, 1.0, 10, 1e-10},
+           "Stop when an iteration lowers the cost by less than this fraction (>= 0).");
+
   t.group("Phase detection");
   t.number(PUTTKIN_NUMBER_FIELD(estimation.phases.rateSmoothingWindow_s), "rate smoothing", kSecond,
            {0.0, 10.0, 3, 0.01},

@@ -1,0 +1,81 @@
+#pragma once
+// Helpers of the pipeline tests: the bundled putter, perfect rigid simulations, and a
+// pipeline's estimate scored against the simulator's truth (estimators get only the IMU
+// recordings and the model; the truth is read here, by the test).
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/estimation/pipeline.h"
+#include "core/model/putter_model_json.h"
+#include "core/sim/stroke_simulator.h"
+#include "core/validation/frame_alignment.h"
+#include "core/validation/metrics.h"
+#include "tests/test_support.h"
+
+namespace puttkin::test {
+
+inline const model::PutterModel& bladePutter() {
+  static const model::PutterModel model = model::loadPutterModel(bundledPutterModelFile()).model;
+  return model;
+}
+
+/// Perfect sensors on a rigid putter: no sensor errors, no ring of the head, no hand tremor
+/// (the tremor's velocity at the first sample is not zero, and no pipeline can know it).
+inline sim::TrialSimulationSettings perfectRigidSettings(std::uint64_t seed) {
+  sim::TrialSimulationSettings settings;
+  settings.imuErrors = sim::ImuErrorModel::perfect();
+  settings.ring.accPerHeadSpeed_m_s2_per_m_s = 0.0;
+  settings.ring.gyroPerHeadSpeed_rad_s_per_m_s = 0.0;
+  sim::StrokeProfile profile = sim::randomStrokeProfile(seed);
+  profile.tremorHeadSpeed_m_s = 0.0;
+  settings.profile = profile;
+  return settings;
+}
+
+struct Scored {
+  estimation::PipelineResult result;
+  std::vector<validation::ValidationMetrics> metrics;  ///< per sensor, window = swing
+};
+
+/// The truth of one sensor as a trajectory on the IMU clock (lab frame).
+inline Trajectory truthTrajectory(const sim::SimulatedTrial& trial, std::size_t sensor) {
+  Trajectory truth;
+  truth.time_s = trial.truth.time_s;
+  truth.orientation = trial.truth.sensors[sensor].orientation;
+  truth.position_m = trial.truth.sensors[sensor].position_m;
+  truth.velocity_m_s = trial.truth.sensors[sensor].velocity_m_s;
+  return truth;
+}
+
+/// Runs `pipeline` with `model` and scores it against the simulator's truth, aligned (yaw +
+/// translation) from the first static window only, as the validation does with markers.
+inline Scored runAndScore(const std::string& pipeline, const sim::SimulatedTrial& trial,
+                          const estimation::PipelineSettings& settings,
+                          const model::PutterModel& model = bladePutter()) {
+  const estimation::EstimationInput input =
+      estimation::makeEstimationInput(model, trial.imus, settings.phases);
+  Scored scored;
+  scored.result = estimation::runPipeline(pipeline, input, settings);
+  std::vector<Trajectory> truths;
+  for (std::size_t s = 0; s < trial.imus.size(); ++s) truths.push_back(truthTrajectory(trial, s));
+  std::vector<validation::SensorTrajectories> pairs;
+  for (std::size_t s = 0; s < truths.size(); ++s) {
+    pairs.push_back({scored.result.sensors[s].trajectory, truths[s]});
+  }
+  const validation::FrameAlignment alignment = validation::alignFrames(
+      pairs, {input.phases.staticBefore.begin_s, input.phases.staticBefore.end_s});
+  EXPECT_TRUE(alignment.ok());
+  for (std::size_t s = 0; s < truths.size(); ++s) {
+    scored.metrics.push_back(validation::validationMetrics(
+        truths[s],
+        validation::toLabFrame(scored.result.sensors[s].trajectory, alignment.labFromNav),
+        input.phases.swing.begin, input.phases.swing.end));
+  }
+  return scored;
+}
+
+}  // namespace puttkin::test
