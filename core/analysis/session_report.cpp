@@ -453,6 +453,26 @@ ReportSection trialSection(const TrialAnalysis& trial, const TrialMetrics& metri
   }
   section.tables.push_back(std::move(status));
   section.tables.push_back(std::move(parameters));
+
+  // What the fused smoother found of the sensors' mounts (relative to the first sensor).
+  ReportTable mounts;
+  mounts.title = "Mount corrections estimated from the data";
+  mounts.header = {"Pipeline", "Sensor", "Rotation x, y, z (deg)", "Angle (deg)",
+                   "Lever arm change x, y, z (mm)"};
+  for (const estimation::PipelineResult& result : trial.pipelines) {
+    for (const estimation::MountCorrection& mount : result.mountCorrections) {
+      mounts.rows.push_back({result.pipeline, mount.sensor, vectorText(mount.rotation_deg, 1.0, 2),
+                             reportNumber(mount.rotation_deg.norm(), 2),
+                             vectorText(mount.leverArm_m, 1000.0, 1)});
+    }
+  }
+  if (!mounts.rows.empty()) {
+    mounts.note =
+        "The rotation of each sensor's mount from the model's, relative to the first "
+        "sensor, as the IMU data see it (docs/FUSED_SMOOTHER.md). A marker reference "
+        "built on the model's mounts carries this error into its orientation.";
+    section.tables.push_back(std::move(mounts));
+  }
   return section;
 }
 
@@ -512,9 +532,14 @@ ReportDocument buildSessionReport(const ReportInput& input) {
                          {"Program", std::string("Puttkin ") + PUTTKIN_VERSION}};
 
   const std::vector<std::string> pipelines = pipelinesOf(input.trials);
-  std::string coach = input.coachPipeline;
-  if (std::find(pipelines.begin(), pipelines.end(), coach) == pipelines.end() &&
-      !input.trials.empty() && !input.trials.front()->pipelines.empty()) {
+  std::string coach;
+  for (const std::string& candidate : input.coachPipelines) {
+    if (std::find(pipelines.begin(), pipelines.end(), candidate) != pipelines.end()) {
+      coach = candidate;
+      break;
+    }
+  }
+  if (coach.empty() && !input.trials.empty() && !input.trials.front()->pipelines.empty()) {
     coach = input.trials.front()->pipelines.back().pipeline;
   }
 

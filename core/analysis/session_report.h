@@ -73,9 +73,9 @@ struct ReportInput {
   std::string date;  ///< as printed, e.g. "2026-12-13 17:20"
   std::vector<const TrialAnalysis*> trials;
   std::vector<TrialMetrics> metrics;  ///< parallel to trials (computeTrialMetrics)
-  /// The pipeline whose metrics the summary leads with; when no trial ran it, the last
-  /// pipeline of the first trial.
-  std::string coachPipeline = "proposed";
+  /// The pipelines whose metrics the summary leads with, best first: the first of them that
+  /// any trial ran; when none, the last pipeline of the first trial.
+  std::vector<std::string> coachPipelines = {"fused", "proposed"};
 };
 
 /// The input for the analysed `trials` of `session` (read from `sessionFile`), analysed with

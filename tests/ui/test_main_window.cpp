@@ -21,6 +21,8 @@
 #include <QTimer>
 #include <QUndoStack>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 
@@ -250,6 +252,34 @@ class MainWindowTest : public QObject {
     QCOMPARE(window.document()->session().trials[0].phases.swingBegin_s, byHand_s);
     window.resetPhaseBoundaries();
     QVERIFY(window.document()->session().trials[0].phases.empty());
+  }
+
+  void appliesTheFusedMountCorrectionAsAnUndoableModelEdit() {
+    MainWindow window;
+    openSample(window);
+    window.sessionPanel()->setCurrentTrial(0);
+    QVERIFY(!window.applyFusedMountCorrection());  // nothing estimated yet
+    QVERIFY(window.lastMessage().contains(QLatin1String("fused")));
+    window.setCheckedPipelines({QStringLiteral("fused")});
+    QSignalSpy finished(&window, &MainWindow::runFinished);
+    window.runSelectedTrial();
+    QVERIFY(finished.wait(60000));
+    const auto& analysis = window.document()->trials()[0].analysis;
+    QVERIFY(analysis && !analysis->pipelines.empty());
+    QVERIFY(!analysis->pipelines[0].mountCorrections.empty());
+    const std::size_t head = *window.document()->model().findSensor("head");
+    const Eigen::Quaterniond before(window.document()->model().sensors[head].rotationSensorToLink);
+    QVERIFY(window.applyFusedMountCorrection());
+    const Eigen::Quaterniond after(window.document()->model().sensors[head].rotationSensorToLink);
+    const double turned_deg = before.angularDistance(after) * 180.0 / 3.14159265358979323846;
+    const double estimated_deg = analysis->pipelines[0].mountCorrections[0].rotation_deg.norm();
+    QVERIFY2(std::abs(turned_deg - estimated_deg) < 1e-6,
+             qPrintable(QStringLiteral("%1 vs %2 deg").arg(turned_deg).arg(estimated_deg)));
+    QVERIFY(turned_deg > 0.1);  // the sample session's head sits off the model's mount
+    QCOMPARE(window.sessionPanel()->statusText(0), QStringLiteral("stale"));
+    window.undoStack()->undo();
+    const Eigen::Quaterniond undone(window.document()->model().sensors[head].rotationSensorToLink);
+    QVERIFY(before.angularDistance(undone) < 1e-12);
   }
 
   void cancelStopsARunWithinAFractionOfASecond() {

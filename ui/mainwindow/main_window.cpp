@@ -32,11 +32,13 @@
 
 #include "core/analysis/trial_files.h"
 #include "core/common/resources.h"
+#include "core/estimation/fused_smoother.h"
 #include "core/estimation/pipeline.h"
 #include "core/io/analysis_writer.h"
 #include "core/io/file_format.h"
 #include "core/model/putter_model_json.h"
 #include "ui/model/model_panel.h"
+#include "ui/plots/chart_view.h"
 #include "ui/plots/session_plots.h"
 #include "ui/plots/trial_plots.h"
 #include "ui/report/report_exporter.h"
@@ -77,14 +79,6 @@ class SessionEditCommand : public QUndoCommand {
   SessionSnapshot after_;
   bool firstRedo_ = true;
 };
-
-QColor pipelineColour(const std::string& pipeline) {
-  if (pipeline == "standard") return QColor(90, 110, 160);
-  if (pipeline == "partial") return QColor(230, 140, 30);
-  if (pipeline == "proposed") return QColor(40, 170, 80);
-  if (pipeline == "fused") return QColor(126, 87, 194);
-  return QColor(0, 151, 167);
-}
 
 }  // namespace
 
@@ -276,6 +270,9 @@ void MainWindow::createMenusAndToolbar() {
   runAllAction_->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F5));
   cancelAction_ = run->addAction(tr("&Cancel"), this, &MainWindow::cancelRun);
   cancelAction_->setShortcut(QKeySequence(Qt::Key_Escape));
+  run->addSeparator();
+  run->addAction(tr("Apply the fused &mount correction of the trial"), this,
+                 &MainWindow::applyFusedMountCorrection);
   run->addSeparator();
   QMenu* pipelines = run->addMenu(tr("&Pipelines"));
   pipelines->addActions(pipelineActions_->actions());
@@ -821,7 +818,9 @@ void MainWindow::showTrial(int trial) {
         scene.paths.push_back(
             {QStringLiteral("%1 %2").arg(QString::fromStdString(pipeline.pipeline),
                                          QString::fromStdString(pipeline.sensors[s].sensor)),
-             pipelineColour(pipeline.pipeline).lighter(s == 0 ? 100 : 130), trajectory});
+             pipelineColour(QString::fromStdString(pipeline.pipeline), static_cast<int>(p))
+                 .lighter(s == 0 ? 100 : 130),
+             trajectory});
         if (s == 0 && QString::fromStdString(pipeline.pipeline) == shown)
           scene.poseFrom = trajectory;
       }
@@ -878,6 +877,40 @@ bool MainWindow::setPhaseBoundary(int trial, estimation::PhaseBoundary boundary,
   log(tr("%1: %2 set by hand to %3 s (results stale)")
           .arg(QString::fromStdString(document_->session().trials[index].name), what)
           .arg(time_s, 0, 'f', 3));
+  return true;
+}
+
+bool MainWindow::applyFusedMountCorrection() {
+  const int trial = shownTrial_;
+  const analysis::TrialAnalysis* analysis =
+      trial >= 0 && static_cast<std::size_t>(trial) < document_->trialCount()
+          ? document_->trials()[static_cast<std::size_t>(trial)].analysis.get()
+          : nullptr;
+  const estimation::PipelineResult* fused = nullptr;
+  if (analysis) {
+    for (const estimation::PipelineResult& result : analysis->pipelines) {
+      if (!result.mountCorrections.empty()) fused = &result;
+    }
+  }
+  if (fused == nullptr) {
+    showError(tr("Mount correction"),
+              tr("Run the fused pipeline on the selected trial first: it estimates the mounts."));
+    return false;
+  }
+  try {
+    modelPanel_->replaceModel(
+        estimation::applyMountCorrections(document_->model(), fused->mountCorrections),
+        tr("Mount correction from %1").arg(QString::fromStdString(analysis->trialName)));
+  } catch (const std::exception& error) {
+    showError(tr("Mount correction"), QString::fromStdString(error.what()));
+    return false;
+  }
+  for (const estimation::MountCorrection& mount : fused->mountCorrections) {
+    log(tr("Model: %1 mount turned by %2 deg (from %3's fused estimate); every trial is stale")
+            .arg(QString::fromStdString(mount.sensor))
+            .arg(mount.rotation_deg.norm(), 0, 'f', 2)
+            .arg(QString::fromStdString(analysis->trialName)));
+  }
   return true;
 }
 

@@ -82,6 +82,12 @@ class MainWindow : public QMainWindow {
   /// The selected trial's phases back to the detected ones (undoable).
   void resetPhaseBoundaries();
 
+  /// Replaces the putter model by the selected trial's with the fused smoother's mount
+  /// corrections applied (undoable; every trial becomes stale), so that the other pipelines
+  /// and the marker reference use the mounts the data show. False, with the reason shown,
+  /// when the trial has no fused result.
+  bool applyFusedMountCorrection();
+
   /// The pipelines the Run actions run (checked in the Run menu).
   QStringList checkedPipelines() const;
   void setCheckedPipelines(const QStringList& pipelines);

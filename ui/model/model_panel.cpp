@@ -328,6 +328,11 @@ void ModelPanel::applyModel(const model::PutterModel& model) {
   emit modelChanged(model_);
 }
 
+void ModelPanel::replaceModel(const model::PutterModel& model, const QString& what) {
+  model::requireValid(model);
+  pushModelCommand(what, model);
+}
+
 void ModelPanel::pushModelCommand(const QString& text, const model::PutterModel& after) {
   if (undoStack_.isNull()) {
     applyModel(after);

@@ -45,6 +45,10 @@ class ModelPanel : public QWidget {
   /// std::invalid_argument with model::findProblem()'s text when `model` is not valid; the
   /// panel then keeps its model.
   void setModel(const model::PutterModel& model);
+  /// Replaces the model by `model` as one undoable edit named `what` (e.g. the fused
+  /// smoother's mount correction applied). Throws std::invalid_argument with
+  /// model::findProblem()'s text when `model` is not valid; the panel then keeps its model.
+  void replaceModel(const model::PutterModel& model, const QString& what);
   /// The current model, always valid once setModel() has been called (empty before).
   const model::PutterModel& model() const { return model_; }
 
