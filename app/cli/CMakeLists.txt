@@ -8,12 +8,17 @@ add_executable(puttkin-cli
   main.cpp
   options.cpp
   options.h
-  report_command.cpp
   session_run.cpp
   session_run.h
   simulate_command.cpp
 )
-# puttkin_ui for the report's PDF painter (Qt Gui; run on the offscreen platform headless).
-target_link_libraries(puttkin-cli PRIVATE puttkin_core puttkin_ui)
+target_link_libraries(puttkin-cli PRIVATE puttkin_core)
+# `report` paints its PDF with puttkin_ui's painter (Qt Gui, on the offscreen platform when
+# headless); a build without the GUI (the sanitizer preset) has no `report` command.
+if(PUTTKIN_BUILD_GUI)
+  target_sources(puttkin-cli PRIVATE report_command.cpp)
+  target_link_libraries(puttkin-cli PRIVATE puttkin_ui)
+  target_compile_definitions(puttkin-cli PRIVATE PUTTKIN_CLI_WITH_REPORT=1)
+endif()
 puttkin_set_warnings(puttkin-cli)
 install(TARGETS puttkin-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT application)

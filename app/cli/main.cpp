@@ -21,8 +21,10 @@ const std::map<std::string, Command>& commands() {
       {"batch",
        {puttkin::cli::runBatch, "analyze every trial of a session on all cores, with tables"}},
       {"inspect", {puttkin::cli::runInspect, "describe a recording file before importing it"}},
+#ifdef PUTTKIN_CLI_WITH_REPORT
       {"report",
        {puttkin::cli::runReport, "analyze a session and write the PDF report and CSV tables"}},
+#endif
       {"simulate", {puttkin::cli::runSimulate, "write a simulated session of strokes with truth"}},
   };
   return table;
