@@ -1,6 +1,8 @@
 // puttkin-cli analyze --imu SENSOR=FILE ... --out DIR [--model FILE] [--markers FILE]
 //                     [--static FILE] [--pipelines a,b] [--settings FILE] [--rate HZ]
+//                     [--corrected-model FILE]
 
+#include <algorithm>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -10,7 +12,9 @@
 #include "app/cli/options.h"
 #include "core/analysis/trial_analysis.h"
 #include "core/analysis/trial_files.h"
+#include "core/estimation/fused_smoother.h"
 #include "core/io/analysis_writer.h"
+#include "core/model/putter_model_json.h"
 
 namespace puttkin::cli {
 
@@ -25,6 +29,10 @@ int runAnalyze(const Arguments& arguments) {
       parser.text("--markers", "FILE", "marker recording (Vicon CSV or C3D) to validate against");
   const auto* name = parser.text("--name", "TEXT",
                                  "trial name in the summary (default: the output folder's name)");
+  const auto* correctedModel =
+      parser.text("--corrected-model", "FILE",
+                  "write the model used (calibrated with --static) with the fused smoother's mount "
+                  "corrections applied, for later trials (needs the fused pipeline)");
   if (const auto exitCode = parser.parse(arguments)) return *exitCode;
   if (!*out || imus->empty()) {
     std::cerr << "puttkin-cli analyze: --imu SENSOR=FILE and --out DIR are required\n";
@@ -55,6 +63,19 @@ int runAnalyze(const Arguments& arguments) {
     result.notes.insert(result.notes.begin(), resolved.model.notes.begin(),
                         resolved.model.notes.end());
     io::writeTrialOutputs(outFolder, result);
+    if (*correctedModel) {
+      const auto fused = std::find_if(
+          result.pipelines.begin(), result.pipelines.end(),
+          [](const estimation::PipelineResult& p) { return !p.mountCorrections.empty(); });
+      if (fused == result.pipelines.end()) {
+        throw std::invalid_argument("--corrected-model needs the fused pipeline's estimate");
+      }
+      model::PutterModelDocument corrected;
+      corrected.model =
+          estimation::applyMountCorrections(resolved.model.model, fused->mountCorrections);
+      model::savePutterModel(**correctedModel, corrected);
+      std::cout << "corrected model: " << **correctedModel << '\n';
+    }
     printTrialLine(std::cout, result);
     for (const std::string& note : result.notes) std::cout << "  note: " << note << '\n';
     return 0;

@@ -47,6 +47,29 @@ std::string trialArguments(const std::string& trial) {
          " --imu head=" + sample(trial + "/head_00B41001.txt");
 }
 
+TEST(CliAnalyze, WritesTheModelWithTheFusedMountCorrection) {
+  const auto out = freshFolder("corrected_model");
+  const auto model = out / "corrected.json";
+  const ProcessResult result =
+      runCli("analyze " + trialArguments("trial_01") + " --pipelines fused --out " + out.string() +
+             " --corrected-model " + model.string());
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const nlohmann::json summary = readJson(out / "summary.json");
+  const nlohmann::json& corrections = summary["pipelines"]["fused"]["mountCorrections"];
+  ASSERT_EQ(corrections.size(), 1u);
+  EXPECT_EQ(corrections[0]["sensor"], "head");
+  const nlohmann::json written = readJson(model);
+  EXPECT_EQ(written["format"], "putter-model/1");
+  // Without the fused pipeline there is nothing to apply: refused, named.
+  const ProcessResult refused =
+      runCli("analyze " + trialArguments("trial_01") + " --pipelines standard --out " +
+             out.string() + " --corrected-model " + (out / "other.json").string());
+  EXPECT_EQ(refused.exitCode, 1);
+  EXPECT_NE(refused.err.find("--corrected-model needs the fused"), std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(std::filesystem::exists(out / "other.json"));
+}
+
 TEST(CliAnalyze, WritesTheDocumentedSummaryAndTrajectories) {
   const auto out = freshFolder("analyze");
   const ProcessResult result = runCli(
