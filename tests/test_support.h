@@ -5,16 +5,33 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/data/provenance.h"
 #include "core/data/trajectory.h"
 #include "core/io/read_error.h"
+#include "core/sim/stroke_simulator.h"
 
 namespace puttkin::test {
 
 /// The bundled nominal putter model (resources/models/blade_putter.json, set by CMake).
 inline std::filesystem::path bundledPutterModelFile() {
   return std::filesystem::path(PUTTKIN_RESOURCES_DIR) / "models" / "blade_putter.json";
+}
+
+/// Every sensor's true trajectory of a simulated trial (model sensor order, the truth's clock).
+inline std::vector<Trajectory> truthTrajectories(const sim::TrialTruth& truth) {
+  std::vector<Trajectory> trajectories;
+  for (const sim::SensorTruth& sensor : truth.sensors) {
+    Trajectory trajectory;
+    trajectory.time_s = truth.time_s;
+    trajectory.orientation = sensor.orientation;
+    trajectory.position_m = sensor.position_m;
+    trajectory.velocity_m_s = sensor.velocity_m_s;
+    trajectories.push_back(std::move(trajectory));
+  }
+  return trajectories;
 }
 
 /// The ReadError `action` throws (fails the test when it throws none).

@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -41,6 +43,22 @@ ProcessResult runCommand(const std::string& program, const std::string& argument
 
 ProcessResult runCli(const std::string& arguments) {
   return runCommand(PUTTKIN_CLI_PATH, arguments);
+}
+
+/// The cells of every line of a CSV file without quoted commas (the tables the CLI writes);
+/// a trailing empty cell is left out, as std::getline leaves it.
+std::vector<std::vector<std::string>> readCsv(const std::filesystem::path& path) {
+  std::ifstream file(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(file, line)) {
+    std::vector<std::string> cells;
+    std::stringstream stream(line);
+    std::string cell;
+    while (std::getline(stream, cell, ',')) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
 }
 
 std::string sample(const std::string& name) {

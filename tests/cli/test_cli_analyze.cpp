@@ -15,20 +15,6 @@
 
 namespace {
 
-std::vector<std::vector<std::string>> readCsv(const std::filesystem::path& path) {
-  std::ifstream file(path);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  while (std::getline(file, line)) {
-    std::vector<std::string> cells;
-    std::stringstream stream(line);
-    std::string cell;
-    while (std::getline(stream, cell, ',')) cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
 nlohmann::json readJson(const std::filesystem::path& path) {
   std::ifstream file(path);
   return nlohmann::json::parse(file);

@@ -22,24 +22,15 @@ namespace {
 
 using Row = std::map<std::string, std::string>;
 
-/// The rows of a CSV file (no quoted commas in these tables) keyed by the header.
+/// The rows of a CSV file keyed by its header; cells missing at the end of a line are empty.
 std::vector<Row> readCsvRows(const std::filesystem::path& path) {
-  std::ifstream file(path);
+  const std::vector<std::vector<std::string>> lines = readCsv(path);
   std::vector<Row> rows;
-  std::vector<std::string> header;
-  std::string line;
-  while (std::getline(file, line)) {
-    std::vector<std::string> cells;
-    std::stringstream stream(line);
-    std::string cell;
-    while (std::getline(stream, cell, ',')) cells.push_back(cell);
-    if (line.back() == ',') cells.emplace_back();
-    if (header.empty()) {
-      header = cells;
-      continue;
-    }
+  for (std::size_t l = 1; l < lines.size(); ++l) {
     Row row;
-    for (std::size_t c = 0; c < header.size() && c < cells.size(); ++c) row[header[c]] = cells[c];
+    for (std::size_t c = 0; c < lines[0].size(); ++c) {
+      row[lines[0][c]] = c < lines[l].size() ? lines[l][c] : std::string();
+    }
     rows.push_back(row);
   }
   return rows;

@@ -55,19 +55,6 @@ sim::StrokeProfile openInToOutPutt() {
   return profile;
 }
 
-std::vector<Trajectory> truthTrajectories(const sim::TrialTruth& truth) {
-  std::vector<Trajectory> trajectories;
-  for (const sim::SensorTruth& sensor : truth.sensors) {
-    Trajectory trajectory;
-    trajectory.time_s = truth.time_s;
-    trajectory.orientation = sensor.orientation;
-    trajectory.position_m = sensor.position_m;
-    trajectory.velocity_m_s = sensor.velocity_m_s;
-    trajectories.push_back(std::move(trajectory));
-  }
-  return trajectories;
-}
-
 estimation::SampleRange range(std::size_t begin, std::size_t end) {
   return {begin, end, static_cast<double>(begin) * kPeriod_s, static_cast<double>(end) * kPeriod_s};
 }
@@ -302,7 +289,7 @@ sim::StrokeProfile exactStroke(sim::StrokeProfile profile) {
 
 StrokeMetrics metricsFromTruth(const sim::SimulatedTrial& trial) {
   return computeStrokeMetrics(putter(), phasesFromTruth(trial.truth),
-                              truthTrajectories(trial.truth));
+                              test::truthTrajectories(trial.truth));
 }
 
 TEST(StrokeMetrics, OpenInToOutPuttFromTheTruth) {
@@ -350,7 +337,7 @@ TEST(StrokeMetrics, PhasesFromTheSimulatedImus) {
     const estimation::PhaseSegmentation phases = estimation::segmentPhases(
         trial.imus[sensorIndex("shaft")], trial.imus[sensorIndex("head")]);
     const StrokeMetrics metrics =
-        computeStrokeMetrics(putter(), phases, truthTrajectories(trial.truth));
+        computeStrokeMetrics(putter(), phases, test::truthTrajectories(trial.truth));
     // segmentPhases() puts the impact within a sample or two of the contact
     // (phase_segmentation.h); the state at impact is right when it is the contact's sample.
     if (phases.impact.sample != phasesFromTruth(trial.truth).impact.sample) {
@@ -369,7 +356,7 @@ TEST(StrokeMetrics, DoNotDependOnTheFramesHeadingOrOrigin) {
   const sim::SimulatedTrial trial =
       sim::simulateTrial(putter(), perfectSettings(openInToOutPutt()), 5);
   const estimation::PhaseSegmentation phases = phasesFromTruth(trial.truth);
-  std::vector<Trajectory> moved = truthTrajectories(trial.truth);
+  std::vector<Trajectory> moved = test::truthTrajectories(trial.truth);
   const Eigen::Quaterniond turn(Eigen::AngleAxisd(2.1, Eigen::Vector3d::UnitZ()));
   const Eigen::RowVector3d shift(3.0, -7.0, 0.4);
   for (Trajectory& trajectory : moved) {
@@ -379,7 +366,7 @@ TEST(StrokeMetrics, DoNotDependOnTheFramesHeadingOrOrigin) {
     trajectory.velocity_m_s = trajectory.velocity_m_s * turn.toRotationMatrix().transpose();
   }
   const StrokeMetrics original =
-      computeStrokeMetrics(putter(), phases, truthTrajectories(trial.truth));
+      computeStrokeMetrics(putter(), phases, test::truthTrajectories(trial.truth));
   const StrokeMetrics turned = computeStrokeMetrics(putter(), phases, moved);
   for (const StrokeMetricField& field : strokeMetricFields()) {
     EXPECT_NEAR(field.si(turned), field.si(original), 1e-9) << field.column;
@@ -402,7 +389,7 @@ TEST(StrokeMetrics, RefusesUnusableInput) {
   const sim::SimulatedTrial trial =
       sim::simulateTrial(putter(), perfectSettings(openInToOutPutt()), 3);
   const estimation::PhaseSegmentation phases = phasesFromTruth(trial.truth);
-  const std::vector<Trajectory> good = truthTrajectories(trial.truth);
+  const std::vector<Trajectory> good = test::truthTrajectories(trial.truth);
   const auto has = [](const std::string& text, const std::string& part) {
     return text.find(part) != std::string::npos;
   };

@@ -23,19 +23,6 @@ const model::PutterModel& putter() {
   return model;
 }
 
-std::vector<Trajectory> truthTrajectories(const sim::TrialTruth& truth) {
-  std::vector<Trajectory> trajectories;
-  for (const sim::SensorTruth& sensor : truth.sensors) {
-    Trajectory trajectory;
-    trajectory.time_s = truth.time_s;
-    trajectory.orientation = sensor.orientation;
-    trajectory.position_m = sensor.position_m;
-    trajectory.velocity_m_s = sensor.velocity_m_s;
-    trajectories.push_back(std::move(trajectory));
-  }
-  return trajectories;
-}
-
 TrialAnalysis analysedTrial(std::uint64_t seed) {
   const sim::SimulatedTrial trial = sim::simulateTrial(putter(), {}, seed);
   return analyzeTrial("trial", putter(), trial.imus, &trial.markers, {}, {"standard"});
@@ -55,7 +42,7 @@ TEST(TrialMetrics, TheReferenceMetricsAgreeWithTheTruth) {
     ASSERT_TRUE(metrics.reference.has_value());
     ASSERT_TRUE(metrics.reference->metrics.has_value()) << metrics.reference->problem;
     const StrokeMetrics truth =
-        computeStrokeMetrics(putter(), analysis.input.phases, truthTrajectories(trial.truth));
+        computeStrokeMetrics(putter(), analysis.input.phases, test::truthTrajectories(trial.truth));
     const StrokeMetrics& reference = *metrics.reference->metrics;
     const double deg = 180.0 / 3.14159265358979323846;
     worstFace_deg = std::max(
