@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -76,6 +77,21 @@ inline Scored runAndScore(const std::string& pipeline, const sim::SimulatedTrial
         input.phases.swing.begin, input.phases.swing.end));
   }
   return scored;
+}
+
+/// The largest per-axis error of sensor `s`'s estimated gyro and accelerometer biases against
+/// the trial's mean true biases, folded into the running worsts.
+inline void trackBiasErrors(const estimation::PipelineResult& result,
+                            const sim::SimulatedTrial& trial, std::size_t s,
+                            double& worstGyroBiasError_rad_s, double& worstAccBiasError_m_s2) {
+  const sim::SensorTruth& truth = trial.truth.sensors[s];
+  const Eigen::Vector3d trueGyroBias = truth.gyroBias_rad_s.colwise().mean().transpose();
+  const Eigen::Vector3d trueAccBias = truth.accBias_m_s2.colwise().mean().transpose();
+  worstGyroBiasError_rad_s =
+      std::max(worstGyroBiasError_rad_s,
+               (result.sensors[s].gyroBias_rad_s - trueGyroBias).cwiseAbs().maxCoeff());
+  worstAccBiasError_m_s2 = std::max(
+      worstAccBiasError_m_s2, (result.sensors[s].accBias_m_s2 - trueAccBias).cwiseAbs().maxCoeff());
 }
 
 }  // namespace puttkin::test

@@ -106,15 +106,8 @@ TEST(FusedSmoother, RecoversInjectedBiasesAndBeatsProposed) {
       SCOPED_TRACE("seed " + std::to_string(seed) + " sensor " + std::to_string(s));
       EXPECT_LT(fused.metrics[s].window.position_m, proposed.metrics[s].window.position_m);
       worstPosition_m = std::max(worstPosition_m, fused.metrics[s].window.position_m);
-      const sim::SensorTruth& truth = trial.truth.sensors[s];
-      const Eigen::Vector3d trueGyroBias = truth.gyroBias_rad_s.colwise().mean().transpose();
-      const Eigen::Vector3d trueAccBias = truth.accBias_m_s2.colwise().mean().transpose();
-      worstGyroBiasError_rad_s =
-          std::max(worstGyroBiasError_rad_s,
-                   (fused.result.sensors[s].gyroBias_rad_s - trueGyroBias).cwiseAbs().maxCoeff());
-      worstAccBiasError_m_s2 =
-          std::max(worstAccBiasError_m_s2,
-                   (fused.result.sensors[s].accBias_m_s2 - trueAccBias).cwiseAbs().maxCoeff());
+      test::trackBiasErrors(fused.result, trial, s, worstGyroBiasError_rad_s,
+                            worstAccBiasError_m_s2);
     }
   }
   // Stated tolerances (docs/FUSED_SMOOTHER.md): swing position within 4 mm for every sensor;

@@ -70,15 +70,8 @@ TEST(Pipelines, ProposedRecoversInjectedBiasesAndBeatsStandard) {
       // Seed 4's first start leads into a local minimum that tilts the shaft's filter (5.9 cm);
       // the second start (pipeline.cpp, solveProposed) brings it to 2.3 mm.
       EXPECT_LT(proposed.metrics[s].window.position_m, 0.015);
-      const sim::SensorTruth& truth = trial.truth.sensors[s];
-      const Eigen::Vector3d trueGyroBias = truth.gyroBias_rad_s.colwise().mean().transpose();
-      const Eigen::Vector3d trueAccBias = truth.accBias_m_s2.colwise().mean().transpose();
-      worstGyroBiasError_rad_s = std::max(
-          worstGyroBiasError_rad_s,
-          (proposed.result.sensors[s].gyroBias_rad_s - trueGyroBias).cwiseAbs().maxCoeff());
-      worstAccBiasError_m_s2 =
-          std::max(worstAccBiasError_m_s2,
-                   (proposed.result.sensors[s].accBias_m_s2 - trueAccBias).cwiseAbs().maxCoeff());
+      test::trackBiasErrors(proposed.result, trial, s, worstGyroBiasError_rad_s,
+                            worstAccBiasError_m_s2);
     }
   }
   // Stated tolerances (docs/PIPELINES.md): gyro bias per axis within 0.002 rad/s
