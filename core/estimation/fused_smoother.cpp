@@ -292,7 +292,10 @@ std::vector<Eigen::Vector3d> sampleRates(const States& states, double dt_s) {
   return rates;
 }
 
-/// Every sensor's estimate from the states: the rigid body carries the others along.
+/// Every sensor's estimate from the states: the rigid body carries the others along, each
+/// to where the model puts that sensor (its mount and lever arm, not the corrected ones): the
+/// frames a marker reference and the stroke metrics build from the same model. Sensor s's own
+/// frame is this turned by its correction (runFusedSmoother's doc).
 std::vector<SensorEstimate> estimatesFrom(const EstimationInput& input, const ModelMounts& mounts,
                                           const States& states) {
   const std::size_t count = states.orientation.size();
@@ -300,9 +303,8 @@ std::vector<SensorEstimate> estimatesFrom(const EstimationInput& input, const Mo
   const std::vector<Eigen::Vector3d> rates = sampleRates(states, 1.0 / input.imus[0].rate_hz);
   std::vector<SensorEstimate> estimates;
   for (std::size_t s = 0; s < input.imus.size(); ++s) {
-    const Eigen::Quaterniond mount =
-        fused::correctedMount<double>(mounts.rotation[s], states.mount_rad[s].data());
-    const Eigen::Vector3d lever_m = mounts.leverArm_m[s] + states.leverArm_m[s];
+    const Eigen::Quaterniond& mount = mounts.rotation[s];
+    const Eigen::Vector3d& lever_m = mounts.leverArm_m[s];
     SensorEstimate estimate;
     estimate.sensor = input.model.sensors[s].name;
     estimate.beta_rad_s = 0.0;

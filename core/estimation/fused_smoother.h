@@ -63,7 +63,12 @@ namespace puttkin::estimation {
 /// within one iteration (tens of milliseconds) with status Cancelled and the last iterate.
 /// result.evaluations is the smoother's iteration count, result.objective_deg2 the squared
 /// angle of the estimated relative mount from the model's (J of pipeline.h for a rigid body),
-/// result.mountCorrections one entry per sensor after the first. Status: Ok on convergence,
+/// result.mountCorrections one entry per sensor after the first. The trajectories are the
+/// putter's pose at the model's sensor frames (the model's mounts and lever arms), like every
+/// other pipeline's and like a marker reference built from the model; sensor s's own frame is
+/// its trajectory turned by its correction, R Exp(d), its origin moved by the lever-arm change.
+/// So a sensor taped off its model mount does not show up as an orientation error, and the
+/// stroke metrics read the putter, not the tape. Status: Ok on convergence,
 /// MaxEvaluations when FusedSettings::maxIterations ran out, Failed (with the proposed start
 /// kept) when Ceres fails. Throws std::invalid_argument for invalid settings or input, as
 /// runPipeline().

@@ -52,17 +52,54 @@ inline Trajectory truthTrajectory(const sim::SimulatedTrial& trial, std::size_t 
   return truth;
 }
 
-/// Runs `pipeline` with `model` and scores it against the simulator's truth, aligned (yaw +
-/// translation) from the first static window only, as the validation does with markers.
+/// The truth of every sensor where `model` puts it on the putter the trial was simulated with
+/// (`truePutter`): each sensor's true frame moved onto the model's mount and lever arm on the
+/// same link. What a pipeline estimates (pipeline.h: trajectories at the model's frames).
+inline std::vector<Trajectory> truthAtModelFrames(const sim::SimulatedTrial& trial,
+                                                  const model::PutterModel& truePutter,
+                                                  const model::PutterModel& model) {
+  std::vector<Trajectory> truths;
+  for (std::size_t s = 0; s < trial.imus.size(); ++s) {
+    Trajectory truth = truthTrajectory(trial, s);
+    const model::Sensor& real = truePutter.sensors[s];
+    const model::Sensor& nominal = model.sensors[s];
+    const Eigen::Vector3d shiftInLink_m = nominal.position_m - real.position_m;
+    Eigen::MatrixX3d shift_m(truth.position_m.rows(), 3);
+    for (std::size_t k = 0; k < truth.size(); ++k) {
+      const Eigen::Matrix3d linkToLab =
+          truth.orientation[k].toRotationMatrix() * real.rotationSensorToLink.transpose();
+      shift_m.row(static_cast<Eigen::Index>(k)) = (linkToLab * shiftInLink_m).transpose();
+      truth.orientation[k] = Eigen::Quaterniond(linkToLab * nominal.rotationSensorToLink);
+    }
+    truth.position_m += shift_m;
+    // The shift's velocity by central differences (one-sided at the ends).
+    const Eigen::Index last = shift_m.rows() - 1;
+    for (Eigen::Index k = 0; k <= last; ++k) {
+      const Eigen::Index before = std::max<Eigen::Index>(k - 1, 0);
+      const Eigen::Index after = std::min(k + 1, last);
+      const double dt_s = truth.time_s[static_cast<std::size_t>(after)] -
+                          truth.time_s[static_cast<std::size_t>(before)];
+      truth.velocity_m_s.row(k) += (shift_m.row(after) - shift_m.row(before)) / dt_s;
+    }
+    truths.push_back(std::move(truth));
+  }
+  return truths;
+}
+
+/// Runs `pipeline` with `model` and scores it against `truths` (default: the simulator's truth
+/// of each sensor's own frame), aligned (yaw + translation) from the first static window only,
+/// as the validation does with markers.
 inline Scored runAndScore(const std::string& pipeline, const sim::SimulatedTrial& trial,
                           const estimation::PipelineSettings& settings,
-                          const model::PutterModel& model = bladePutter()) {
+                          const model::PutterModel& model = bladePutter(),
+                          std::vector<Trajectory> truths = {}) {
   const estimation::EstimationInput input =
       estimation::makeEstimationInput(model, trial.imus, settings.phases);
   Scored scored;
   scored.result = estimation::runPipeline(pipeline, input, settings);
-  std::vector<Trajectory> truths;
-  for (std::size_t s = 0; s < trial.imus.size(); ++s) truths.push_back(truthTrajectory(trial, s));
+  if (truths.empty()) {
+    for (std::size_t s = 0; s < trial.imus.size(); ++s) truths.push_back(truthTrajectory(trial, s));
+  }
   std::vector<validation::SensorTrajectories> pairs;
   for (std::size_t s = 0; s < truths.size(); ++s) {
     pairs.push_back({scored.result.sensors[s].trajectory, truths[s]});

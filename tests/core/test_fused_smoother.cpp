@@ -63,7 +63,9 @@ TEST(FusedSmoother, RecoversTheRelativeMount) {
   const sim::SimulatedTrial trial = sim::simulateTrial(truePutter, perfectRigidSettings(5), 5);
   estimation::PipelineSettings settings;
   settings.fused.leverArmPriorSigma_m = 0.005;  // off by default
-  const Scored fused = runAndScore("fused", trial, settings);
+  // Scored where the model puts the head: the tape is the correction's, not an error.
+  const Scored fused = runAndScore("fused", trial, settings, bladePutter(),
+                                   test::truthAtModelFrames(trial, truePutter, bladePutter()));
   ASSERT_EQ(fused.result.mountCorrections.size(), 1u);
   const estimation::MountCorrection& correction = fused.result.mountCorrections[0];
   EXPECT_LT((correction.rotation_deg * kDegToRad - trueTurn_rad).norm() / kDegToRad, 0.05)
