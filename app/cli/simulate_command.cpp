@@ -25,6 +25,10 @@ int runSimulate(const Arguments& arguments) {
   const bool* c3d = parser.flag("--c3d", "write the trials' markers as C3D instead of Vicon CSV");
   const auto* dropped =
       parser.number("--dropped-packets", "N", "packets lost from each head IMU file (default 0)");
+  const auto* markerNoise = parser.number(
+      "--marker-noise", "MM", "marker noise per coordinate, mm, 1 sigma (default 0.3 times K)");
+  const auto* markerGaps = parser.number(
+      "--marker-gaps", "N", "mean marker occlusions per trial, 0.03-0.35 s each (default 3)");
   const auto* name = parser.text("--name", "TEXT", "session name");
   if (const auto exitCode = parser.parse(arguments)) return *exitCode;
   if (!*out) {
@@ -43,9 +47,20 @@ int runSimulate(const Arguments& arguments) {
   if (*perfect) settings.trial.imuErrors = sim::ImuErrorModel::perfect();
   settings.markersAsC3d = *c3d;
   if (*dropped) settings.droppedPacketsPerTrial = static_cast<int>(**dropped);
+  if (*markerGaps) settings.trial.markers.meanGapsPerTrial = **markerGaps;
+  if (*markerNoise) settings.trial.markers.noise_m = **markerNoise / 1000.0;
   if (*name) settings.name = **name;
   if (settings.trials < 1 || settings.trials > 10000) {
     std::cerr << "puttkin-cli simulate: --trials must be between 1 and 10000\n";
+    return 2;
+  }
+  if (!(settings.trial.markers.noise_m >= 0.0 && settings.trial.markers.noise_m <= 0.1)) {
+    std::cerr << "puttkin-cli simulate: --marker-noise must be between 0 and 100 mm\n";
+    return 2;
+  }
+  if (!(settings.trial.markers.meanGapsPerTrial >= 0.0 &&
+        settings.trial.markers.meanGapsPerTrial <= 1000.0)) {
+    std::cerr << "puttkin-cli simulate: --marker-gaps must be between 0 and 1000\n";
     return 2;
   }
   try {

@@ -86,6 +86,27 @@ TEST(CliSimulate, WritesASessionAndRefusesBadArguments) {
   EXPECT_EQ(runCli("simulate --trials 0 --out " + folder.string()).exitCode, 2);
 }
 
+// --marker-gaps sets the mean number of occlusions per trial: none at 0, many more at 30.
+TEST(CliSimulate, MarkerGapsOption) {
+  const auto folder = std::filesystem::temp_directory_path() / "puttkin_cli_simulate_gaps";
+  const auto occludedFrames = [&](const std::string& gaps) {
+    std::filesystem::remove_all(folder);
+    const ProcessResult simulated =
+        runCli("simulate --trials 1 --seed 4 --marker-gaps " + gaps + " --out " + folder.string());
+    EXPECT_EQ(simulated.exitCode, 0) << simulated.err;
+    const ProcessResult inspected =
+        runCli("inspect --json " + (folder / "trial_01" / "markers.csv").string());
+    EXPECT_EQ(inspected.exitCode, 0) << inspected.err;
+    return nlohmann::json::parse(inspected.out)["gaps"].get<int>();
+  };
+  EXPECT_EQ(occludedFrames("0"), 0);
+  // 30 occlusions of 3-35 frames each (100 Hz): hundreds of marker-frames.
+  EXPECT_GT(occludedFrames("30"), 150);
+  EXPECT_EQ(runCli("simulate --marker-gaps -1 --out " + folder.string()).exitCode, 2);
+  EXPECT_EQ(runCli("simulate --marker-noise -0.1 --out " + folder.string()).exitCode, 2);
+  std::filesystem::remove_all(folder);
+}
+
 TEST(CliInspect, UsageErrorsExitWithTwo) {
   EXPECT_EQ(runCli("inspect").exitCode, 2);
   EXPECT_EQ(runCli("inspect --rate fast x.txt").exitCode, 2);
