@@ -255,6 +255,22 @@ std::vector<double> speedsFrom(const Kinematics& kinematics, const Eigen::Vector
   return speed;
 }
 
+// RMS of the speed over the usable samples of a static window: how far from zero a resting
+// head's speed is (tremor, an estimate's noise). 0 when no sample is usable.
+double restSpeedRms(const Kinematics& kinematics, const std::vector<double>& speed,
+                    const estimation::SampleRange& window) {
+  double sum = 0.0;
+  int count = 0;
+  for (std::size_t k = 0; k < kinematics.size(); ++k) {
+    const double t_s = kinematics.time_s[k];
+    if (t_s >= window.begin_s && t_s < window.end_s && kinematics.usable[k]) {
+      sum += speed[k] * speed[k];
+      ++count;
+    }
+  }
+  return count == 0 ? 0.0 : std::sqrt(sum / count);
+}
+
 // Where the speed, rising from rest as the square of the time since its start (a smooth
 // start: zero velocity and acceleration), would be zero, from the times t_rest and t_moving at
 // which it crosses the two levels: sqrt(v) grows linearly.
@@ -262,6 +278,114 @@ double extrapolateToRest(double t_rest, double t_moving, const StrokeMetricsSett
   const double rootRest = std::sqrt(settings.restSpeed_m_s);
   const double rootMoving = std::sqrt(settings.movingSpeed_m_s);
   return t_rest - (t_moving - t_rest) * rootRest / (rootMoving - rootRest);
+}
+
+// The time at which speed = (a + b t)^n is zero, with n in [2, 4] and a, b fitted to the
+// samples `band` (least squares of speed^(1/n) on t for each n of a 0.05 grid; the n whose
+// curve has the smallest relative error wins). A smooth stop has zero velocity and
+// acceleration, so near it the speed goes as a power of the time left of at least 2 (exactly 2
+// with a jerk, more without). `step` +1: the speed falls with time (a finish), -1: it rises.
+// Empty when no n gives a line heading to zero that way.
+std::optional<double> fitPowerLawStop(const Kinematics& kinematics,
+                                      const std::vector<double>& speed,
+                                      const std::vector<std::size_t>& band, int step) {
+  constexpr double kLowestPower = 2.0, kHighestPower = 4.0, kPowerStep = 0.05;
+  const auto rows = static_cast<Eigen::Index>(band.size());
+  Eigen::MatrixXd line(rows, 2);
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    line.row(i) << 1.0, kinematics.time_s[band[static_cast<std::size_t>(i)]];
+  }
+  const auto qr = line.colPivHouseholderQr();
+  std::optional<double> best_s;
+  double bestError = std::numeric_limits<double>::infinity();
+  const int powers = static_cast<int>(std::lround((kHighestPower - kLowestPower) / kPowerStep));
+  for (int p = 0; p <= powers; ++p) {
+    const double power = kLowestPower + p * kPowerStep;
+    Eigen::VectorXd root(rows);
+    for (Eigen::Index i = 0; i < rows; ++i) {
+      root(i) = std::pow(speed[band[static_cast<std::size_t>(i)]], 1.0 / power);
+    }
+    const Eigen::Vector2d ab = qr.solve(root);
+    if (!(ab(1) * step < 0.0)) continue;  // not heading to rest
+    double error = 0.0;
+    for (Eigen::Index i = 0; i < rows; ++i) {
+      const double v = speed[band[static_cast<std::size_t>(i)]];
+      const double fitted = std::pow(std::max(0.0, ab(0) + ab(1) * line(i, 1)), power);
+      error += (fitted - v) * (fitted - v) / (v * v);
+    }
+    if (error < bestError) {
+      bestError = error;
+      best_s = -ab(0) / ab(1);
+    }
+  }
+  return best_s;
+}
+
+// Where the head leaves rest (step -1: walking back from `peak` to the takeaway) or comes to
+// rest (step +1: forward to the finish), `bound` the last sample the walk may reach, and
+// `restNoise_m_s` the RMS speed of the rest on that side. Samples the walk does not reach may
+// be unusable (a marker reference starts later than the IMUs, or has gaps). Quiet rest: the
+// shape of the stop is fitted (fitPowerLawStop) to the samples between the quiet level and a
+// few times it; a trembling one: the crossings of the rest and the moving speeds,
+// extrapolated as a square (docs/STROKE_METRICS.md says why both).
+double findRestEdge(const Kinematics& kinematics, const std::vector<double>& speed,
+                    std::size_t peak, std::size_t bound, int step, double restNoise_m_s,
+                    const StrokeMetricsSettings& settings, const char* what) {
+  if (!kinematics.usable[peak] || !(speed[peak] >= settings.movingSpeed_m_s)) {
+    refuse(std::string("the head never moves faster than ") +
+           std::to_string(settings.movingSpeed_m_s) + " m/s " +
+           (step < 0 ? "between the static window before and the top" : "after the impact"));
+  }
+  const auto next = [step](std::size_t k) { return step < 0 ? k - 1 : k + 1; };
+  const auto back = [step](std::size_t k) { return step < 0 ? k + 1 : k - 1; };
+  // The last sample of the motion at or above `level`, walking from the peak, and the rest
+  // sample after it.
+  const auto restSampleBelow = [&](double level) {
+    std::size_t k = peak;
+    while (k != bound && kinematics.usable[k] && speed[k] >= level) k = next(k);
+    kinematics.require(k, what);
+    if (speed[k] >= level) {
+      refuse(std::string("the head does not rest below ") + std::to_string(level) + " m/s " +
+             (step < 0 ? "before its takeaway (from " : "after the impact (up to ") +
+             seconds(kinematics.time_s[bound]) + ")");
+    }
+    return k;
+  };
+
+  const double quietLevel =
+      std::max(settings.quietRestSpeed_m_s, settings.restNoiseMargin * restNoise_m_s);
+  if (quietLevel < settings.restSpeed_m_s) {
+    const std::size_t rest = restSampleBelow(quietLevel);
+    // From the rest towards the peak, the samples below 4 times the level, the bound doubled
+    // (up to 4 times the moving speed) while they are too few.
+    std::vector<std::size_t> band;
+    double top = 4.0 * quietLevel;
+    for (std::size_t k = back(rest); k != peak; k = back(k)) {
+      while (speed[k] >= top && band.size() < settings.stopFitSamples &&
+             top < 4.0 * settings.movingSpeed_m_s) {
+        top *= 2.0;
+      }
+      if (speed[k] >= top) break;
+      band.push_back(k);
+    }
+    if (band.size() >= settings.stopFitSamples) {
+      // A stop beyond the band, extrapolated no farther than a power of 4 would reach.
+      const double lastMoving_s = kinematics.time_s[band.front()];
+      const double reach_s = 3.0 * std::abs(kinematics.time_s[band.back()] - lastMoving_s) +
+                             std::abs(kinematics.time_s[rest] - lastMoving_s);
+      const std::optional<double> stop_s = fitPowerLawStop(kinematics, speed, band, step);
+      if (stop_s && (*stop_s - lastMoving_s) * step > 0.0 &&
+          std::abs(*stop_s - lastMoving_s) <= reach_s) {
+        return *stop_s;
+      }
+    }
+  }
+  const std::size_t k = restSampleBelow(settings.restSpeed_m_s);
+  const double rest_s = crossing(kinematics, speed, back(k), k, settings.restSpeed_m_s);
+  std::size_t m = k;
+  while (speed[back(m)] < settings.movingSpeed_m_s) m = back(m);
+  const double moving_s = crossing(kinematics, speed, back(m), m, settings.movingSpeed_m_s);
+  return extrapolateToRest(rest_s, moving_s, settings);
 }
 
 /// The fastest usable sample of [first, last]; `first` when none is usable.
@@ -272,53 +396,6 @@ std::size_t fastestSample(const Kinematics& kinematics, const std::vector<double
     if (kinematics.usable[k] && (!kinematics.usable[peak] || speed[k] > speed[peak])) peak = k;
   }
   return peak;
-}
-
-// The takeaway: walking back from the fastest backswing sample, the crossings of the moving
-// and the rest speed, extrapolated to zero speed. Samples the walk does not reach may be
-// unusable (a marker reference starts later than the IMUs, or has gaps).
-double findTakeaway(const Kinematics& kinematics, const std::vector<double>& speed,
-                    std::size_t first, std::size_t top, const StrokeMetricsSettings& settings) {
-  const std::size_t peak = fastestSample(kinematics, speed, first, top);
-  if (!kinematics.usable[peak] || !(speed[peak] >= settings.movingSpeed_m_s)) {
-    refuse("the head never moves faster than " + std::to_string(settings.movingSpeed_m_s) +
-           " m/s between the static window before and the top");
-  }
-  std::size_t k = peak;
-  while (k > first && kinematics.usable[k] && speed[k] >= settings.restSpeed_m_s) --k;
-  kinematics.require(k, "the takeaway");
-  if (speed[k] >= settings.restSpeed_m_s) {
-    refuse("the head does not rest below " + std::to_string(settings.restSpeed_m_s) +
-           " m/s before its takeaway (from " + seconds(kinematics.time_s[first]) + ")");
-  }
-  const double rest_s = crossing(kinematics, speed, k, k + 1, settings.restSpeed_m_s);
-  std::size_t m = k;
-  while (speed[m + 1] < settings.movingSpeed_m_s) ++m;
-  const double moving_s = crossing(kinematics, speed, m, m + 1, settings.movingSpeed_m_s);
-  return extrapolateToRest(rest_s, moving_s, settings);
-}
-
-// The finish: the takeaway mirrored, walking forward from the fastest sample after impact.
-double findFinish(const Kinematics& kinematics, const std::vector<double>& speed,
-                  std::size_t impact, std::size_t last, const StrokeMetricsSettings& settings) {
-  const std::size_t peak = fastestSample(kinematics, speed, impact, last);
-  if (!kinematics.usable[peak] || !(speed[peak] >= settings.movingSpeed_m_s)) {
-    refuse("the head never moves faster than " + std::to_string(settings.movingSpeed_m_s) +
-           " m/s after the impact");
-  }
-  std::size_t k = peak;
-  while (k < last && kinematics.usable[k] && speed[k] >= settings.restSpeed_m_s) ++k;
-  kinematics.require(k, "the finish");
-  if (speed[k] >= settings.restSpeed_m_s) {
-    refuse("the head does not come to rest below " + std::to_string(settings.restSpeed_m_s) +
-           " m/s after the impact (up to " + seconds(kinematics.time_s[last]) + ")");
-  }
-  const double rest_s = crossing(kinematics, speed, k - 1, k, settings.restSpeed_m_s);
-  std::size_t m = k;
-  while (speed[m - 1] < settings.movingSpeed_m_s) --m;
-  const double moving_s = crossing(kinematics, speed, m - 1, m, settings.movingSpeed_m_s);
-  // The speed falls to rest as the square of the time left: the same extrapolation, forward.
-  return extrapolateToRest(rest_s, moving_s, settings);
 }
 
 // The horizontal frame of the address: the target line and its toe side.
@@ -428,10 +505,15 @@ StrokeMetrics computeStrokeMetrics(const model::PutterModel& model,
       speedsFrom(kinematics, restVelocity(kinematics, phases.staticBefore, "before the swing"));
   const std::vector<double> speedAfter =
       speedsFrom(kinematics, restVelocity(kinematics, phases.staticAfter, "after the swing"));
-  metrics.takeaway_s = findTakeaway(kinematics, speedBefore, beforeFirst, top, settings);
+  metrics.takeaway_s = findRestEdge(
+      kinematics, speedBefore, fastestSample(kinematics, speedBefore, beforeFirst, top),
+      beforeFirst, -1, restSpeedRms(kinematics, speedBefore, phases.staticBefore), settings,
+      "the takeaway");
   metrics.top_s = phases.top.time_s;
   metrics.impact_s = phases.impact.time_s;
-  metrics.finish_s = findFinish(kinematics, speedAfter, impact, afterLast, settings);
+  metrics.finish_s = findRestEdge(
+      kinematics, speedAfter, fastestSample(kinematics, speedAfter, impact, afterLast), afterLast,
+      +1, restSpeedRms(kinematics, speedAfter, phases.staticAfter), settings, "the finish");
   if (!(metrics.takeaway_s < metrics.top_s) || !(metrics.finish_s > metrics.impact_s) ||
       metrics.takeaway_s < first_s || metrics.finish_s > last_s) {
     refuse("the takeaway (" + seconds(metrics.takeaway_s) + ") and the finish (" +

@@ -57,6 +57,15 @@ struct StrokeMetricsSettings {
   /// The head clearly moves above this speed, m/s (> restSpeed_m_s). Default 0.04: reached
   /// within a tenth of the backswing by the slowest putt.
   double movingSpeed_m_s = 0.04;
+  /// A rest is quiet when restNoiseMargin times its RMS speed (about the rest velocity) is
+  /// below restSpeed_m_s: the takeaway and the finish are then fitted to the samples from
+  /// this margin above the noise, but at least quietRestSpeed_m_s, to a few times it, where
+  /// the stop's own shape shows (docs/STROKE_METRICS.md). Defaults 30 and 0.001 m/s: a still
+  /// hand's tremor (1-2.5 mm/s) keeps the crossings of restSpeed_m_s and movingSpeed_m_s.
+  double restNoiseMargin = 30.0;
+  double quietRestSpeed_m_s = 0.001;
+  /// Samples the quiet fit needs at least (>= 3); fewer falls back to the crossings.
+  std::size_t stopFitSamples = 5;
   /// The state at impact is extrapolated from the samples before sample impact -
   /// impactLookback_samples + 1 (>= 1). Default 1, the samples before the contact's: an IMU
   /// sample holds nothing of later times. A marker reference needs 2: its resampling onto the
@@ -78,7 +87,8 @@ struct StrokeMetrics {
 
   // Events, s on the trajectories' clock.
   /// The head leaves address: where its speed, extrapolated back as a square of the time
-  /// from the crossings of restSpeed_m_s and movingSpeed_m_s, is zero.
+  /// from the crossings of restSpeed_m_s and movingSpeed_m_s, is zero; after a quiet rest, as
+  /// the power of the time fitted near rest (StrokeMetricsSettings::restNoiseMargin).
   double takeaway_s = kNaN;
   double top_s = kNaN;     ///< top of the backswing: the phase segmentation's top
   double impact_s = kNaN;  ///< ball contact: the phase segmentation's impact sample time

@@ -150,8 +150,8 @@ struct Tolerances {
 };
 
 /// Perfect sensors, no tremor, no sway, the contact at a sample's time: what is left is the
-/// metrics' own error.
-constexpr Tolerances kExact{0.01, 0.02, 0.005, 0.1 * kDeg, 0.1 * kDeg};
+/// metrics' own error. Every time within one sample (issue 6); 300 seeds: 7.7 ms at worst.
+constexpr Tolerances kExact{kPeriod_s, kPeriod_s, 0.005, 0.1 * kDeg, 0.1 * kDeg};
 /// Perfect sensors with the simulator's hand tremor and body sway, the contact anywhere within
 /// its sample's interval.
 constexpr Tolerances kRealistic{0.02, 0.04, 0.025, 0.3 * kDeg, 0.6 * kDeg};
