@@ -280,16 +280,21 @@ double extrapolateToRest(double t_rest, double t_moving, const StrokeMetricsSett
   return t_rest - (t_moving - t_rest) * rootRest / (rootMoving - rootRest);
 }
 
-// The time at which speed = (a + b t)^n is zero, with n in [2, 4] and a, b fitted to the
-// samples `band` (least squares of speed^(1/n) on t for each n of a 0.05 grid; the n whose
-// curve has the smallest relative error wins). A smooth stop has zero velocity and
-// acceleration, so near it the speed goes as a power of the time left of at least 2 (exactly 2
-// with a jerk, more without). `step` +1: the speed falls with time (a finish), -1: it rises.
-// Empty when no n gives a line heading to zero that way.
-std::optional<double> fitPowerLawStop(const Kinematics& kinematics,
-                                      const std::vector<double>& speed,
-                                      const std::vector<std::size_t>& band, int step) {
-  constexpr double kLowestPower = 2.0, kHighestPower = 4.0, kPowerStep = 0.05;
+// How a rest edge is fitted: the signal (a speed or a displacement, zero at rest) is taken as
+// (a + b t)^n near rest, n in [lowestPower, highestPower].
+struct EdgeShape {
+  double lowestPower, highestPower;
+};
+
+// The time at which values = (a + b t)^n is zero, a and b fitted to the samples `band` (least
+// squares of values^(1/n) on t for each n of a 0.05 grid; the n whose curve has the smallest
+// relative error wins). `step` +1: the values fall with time (a finish), -1: they rise. Empty
+// when no n gives a line heading to zero that way.
+std::optional<double> fitPowerLawEdge(const Kinematics& kinematics,
+                                      const std::vector<double>& values,
+                                      const std::vector<std::size_t>& band, int step,
+                                      const EdgeShape& shape) {
+  constexpr double kPowerStep = 0.05;
   const auto rows = static_cast<Eigen::Index>(band.size());
   Eigen::MatrixXd line(rows, 2);
   for (Eigen::Index i = 0; i < rows; ++i) {
@@ -298,18 +303,19 @@ std::optional<double> fitPowerLawStop(const Kinematics& kinematics,
   const auto qr = line.colPivHouseholderQr();
   std::optional<double> best_s;
   double bestError = std::numeric_limits<double>::infinity();
-  const int powers = static_cast<int>(std::lround((kHighestPower - kLowestPower) / kPowerStep));
+  const int powers =
+      static_cast<int>(std::lround((shape.highestPower - shape.lowestPower) / kPowerStep));
   for (int p = 0; p <= powers; ++p) {
-    const double power = kLowestPower + p * kPowerStep;
+    const double power = shape.lowestPower + p * kPowerStep;
     Eigen::VectorXd root(rows);
     for (Eigen::Index i = 0; i < rows; ++i) {
-      root(i) = std::pow(speed[band[static_cast<std::size_t>(i)]], 1.0 / power);
+      root(i) = std::pow(values[band[static_cast<std::size_t>(i)]], 1.0 / power);
     }
     const Eigen::Vector2d ab = qr.solve(root);
     if (!(ab(1) * step < 0.0)) continue;  // not heading to rest
     double error = 0.0;
     for (Eigen::Index i = 0; i < rows; ++i) {
-      const double v = speed[band[static_cast<std::size_t>(i)]];
+      const double v = values[band[static_cast<std::size_t>(i)]];
       const double fitted = std::pow(std::max(0.0, ab(0) + ab(1) * line(i, 1)), power);
       error += (fitted - v) * (fitted - v) / (v * v);
     }
@@ -321,70 +327,139 @@ std::optional<double> fitPowerLawStop(const Kinematics& kinematics,
   return best_s;
 }
 
-// Where the head leaves rest (step -1: walking back from `peak` to the takeaway) or comes to
-// rest (step +1: forward to the finish), `bound` the last sample the walk may reach, and
-// `restNoise_m_s` the RMS speed of the rest on that side. Samples the walk does not reach may
-// be unusable (a marker reference starts later than the IMUs, or has gaps). Quiet rest: the
-// shape of the stop is fitted (fitPowerLawStop) to the samples between the quiet level and a
-// few times it; a trembling one: the crossings of the rest and the moving speeds,
-// extrapolated as a square (docs/STROKE_METRICS.md says why both).
-double findRestEdge(const Kinematics& kinematics, const std::vector<double>& speed,
-                    std::size_t peak, std::size_t bound, int step, double restNoise_m_s,
-                    const StrokeMetricsSettings& settings, const char* what) {
-  if (!kinematics.usable[peak] || !(speed[peak] >= settings.movingSpeed_m_s)) {
-    refuse(std::string("the head never moves faster than ") +
-           std::to_string(settings.movingSpeed_m_s) + " m/s " +
-           (step < 0 ? "between the static window before and the top" : "after the impact"));
-  }
-  const auto next = [step](std::size_t k) { return step < 0 ? k - 1 : k + 1; };
-  const auto back = [step](std::size_t k) { return step < 0 ? k + 1 : k - 1; };
-  // The last sample of the motion at or above `level`, walking from the peak, and the rest
-  // sample after it.
-  const auto restSampleBelow = [&](double level) {
+// Walks over one side of a stroke: from `peak` (the fastest sample) one sample at a time in
+// direction `step` (-1: back to the takeaway, +1: forward to the finish), `bound` the last
+// sample it may reach. Samples it does not reach may be unusable (a marker reference starts
+// later than the IMUs, or has gaps).
+struct SideWalk {
+  const Kinematics& kinematics;
+  std::size_t peak, bound;
+  int step;
+  const char* what;
+
+  std::size_t next(std::size_t k) const { return step < 0 ? k - 1 : k + 1; }
+  std::size_t back(std::size_t k) const { return step < 0 ? k + 1 : k - 1; }
+
+  // The first sample from the peak whose `values` are below `level` (`unit` names it in
+  // the refusal when there is none).
+  std::size_t firstBelow(const std::vector<double>& values, double level,
+                         const std::string& unit) const {
     std::size_t k = peak;
-    while (k != bound && kinematics.usable[k] && speed[k] >= level) k = next(k);
+    while (k != bound && kinematics.usable[k] && values[k] >= level) k = next(k);
     kinematics.require(k, what);
-    if (speed[k] >= level) {
-      refuse(std::string("the head does not rest below ") + std::to_string(level) + " m/s " +
-             (step < 0 ? "before its takeaway (from " : "after the impact (up to ") +
+    if (values[k] >= level) {
+      refuse(std::string("the head does not rest below ") + std::to_string(level) + " " + unit +
+             (step < 0 ? " before its takeaway (from " : " after the impact (up to ") +
              seconds(kinematics.time_s[bound]) + ")");
     }
     return k;
-  };
+  }
 
+  // Where `values` reach zero, fitted (fitPowerLawEdge) to the samples from `level` up to 4
+  // times it (doubled, to at most `highest`, while fewer than `minSamples`); empty when too
+  // few samples, or when the zero lies behind the band or farther beyond it than a power of 4
+  // would reach.
+  std::optional<double> fitEdge(const std::vector<double>& values, double level, double highest,
+                                std::size_t minSamples, const EdgeShape& shape,
+                                const std::string& unit) const {
+    const std::size_t rest = firstBelow(values, level, unit);
+    std::vector<std::size_t> band;
+    double top = 4.0 * level;
+    for (std::size_t k = back(rest); k != peak; k = back(k)) {
+      while (values[k] >= top && band.size() < minSamples && top < highest) top *= 2.0;
+      if (values[k] >= top) break;
+      band.push_back(k);
+    }
+    if (band.size() < minSamples) return std::nullopt;
+    const double lastMoving_s = kinematics.time_s[band.front()];
+    const double reach_s = 3.0 * std::abs(kinematics.time_s[band.back()] - lastMoving_s) +
+                           std::abs(kinematics.time_s[rest] - lastMoving_s);
+    const std::optional<double> edge_s = fitPowerLawEdge(kinematics, values, band, step, shape);
+    if (edge_s && (*edge_s - lastMoving_s) * step > 0.0 &&
+        std::abs(*edge_s - lastMoving_s) <= reach_s) {
+      return edge_s;
+    }
+    return std::nullopt;
+  }
+};
+
+// The head centre's distance from its mean position over `window`, and that distance's RMS
+// over the window.
+struct Displacement {
+  std::vector<double> distance_m;
+  double restRms_m = 0.0;
+};
+
+Displacement displacementFromRest(const Kinematics& kinematics,
+                                  const estimation::SampleRange& window) {
+  const auto inWindow = [&](std::size_t k) {
+    return kinematics.usable[k] && kinematics.time_s[k] >= window.begin_s &&
+           kinematics.time_s[k] < window.end_s;
+  };
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int count = 0;
+  for (std::size_t k = 0; k < kinematics.size(); ++k) {
+    if (inWindow(k)) {
+      sum += kinematics.centre_m[k];
+      ++count;
+    }
+  }
+  Displacement result;
+  result.distance_m.assign(kinematics.size(), StrokeMetrics::kNaN);
+  if (count == 0) return result;  // restVelocity() has refused such a window already
+  const Eigen::Vector3d rest_m = sum / count;
+  double squares = 0.0;
+  for (std::size_t k = 0; k < kinematics.size(); ++k) {
+    if (!kinematics.usable[k]) continue;
+    result.distance_m[k] = (kinematics.centre_m[k] - rest_m).norm();
+    if (inWindow(k)) squares += result.distance_m[k] * result.distance_m[k];
+  }
+  result.restRms_m = std::sqrt(squares / count);
+  return result;
+}
+
+// Where the head leaves rest (takeaway) or comes to rest (finish) on the side `walk` covers;
+// `window` is that side's static window, `speed` relative to its rest velocity. By how the
+// rest's speed trembles (docs/STROKE_METRICS.md says why each):
+// - quiet (restNoiseMargin times its RMS below restSpeed_m_s): the speed's own shape fitted
+//   near rest, as a power of the time from 2 to 4;
+// - noisier than the crossings allow (noisySpeedMargin times its RMS above restSpeed_m_s, a
+//   marker reference's differentiated positions): the displacement from the rest position,
+//   fitted as a cube of the time (a start with a jerk);
+// - else the crossings of restSpeed_m_s and movingSpeed_m_s, extrapolated as a square.
+double findRestEdge(const SideWalk& walk, const std::vector<double>& speed,
+                    const estimation::SampleRange& window, const StrokeMetricsSettings& settings) {
+  const Kinematics& kinematics = walk.kinematics;
+  if (!kinematics.usable[walk.peak] || !(speed[walk.peak] >= settings.movingSpeed_m_s)) {
+    refuse(std::string("the head never moves faster than ") +
+           std::to_string(settings.movingSpeed_m_s) + " m/s " +
+           (walk.step < 0 ? "between the static window before and the top" : "after the impact"));
+  }
+  const double restNoise_m_s = restSpeedRms(kinematics, speed, window);
+  if (settings.noisySpeedMargin * restNoise_m_s > settings.restSpeed_m_s) {
+    const Displacement displacement = displacementFromRest(kinematics, window);
+    const double level = std::max(settings.noisyRestDisplacement_m,
+                                  settings.noisyDisplacementMargin * displacement.restRms_m);
+    if (const std::optional<double> edge_s =
+            walk.fitEdge(displacement.distance_m, level, 64.0 * level, settings.stopFitSamples,
+                         {3.0, 3.0}, "m from the rest position")) {
+      return *edge_s;
+    }
+  }
   const double quietLevel =
       std::max(settings.quietRestSpeed_m_s, settings.restNoiseMargin * restNoise_m_s);
   if (quietLevel < settings.restSpeed_m_s) {
-    const std::size_t rest = restSampleBelow(quietLevel);
-    // From the rest towards the peak, the samples below 4 times the level, the bound doubled
-    // (up to 4 times the moving speed) while they are too few.
-    std::vector<std::size_t> band;
-    double top = 4.0 * quietLevel;
-    for (std::size_t k = back(rest); k != peak; k = back(k)) {
-      while (speed[k] >= top && band.size() < settings.stopFitSamples &&
-             top < 4.0 * settings.movingSpeed_m_s) {
-        top *= 2.0;
-      }
-      if (speed[k] >= top) break;
-      band.push_back(k);
-    }
-    if (band.size() >= settings.stopFitSamples) {
-      // A stop beyond the band, extrapolated no farther than a power of 4 would reach.
-      const double lastMoving_s = kinematics.time_s[band.front()];
-      const double reach_s = 3.0 * std::abs(kinematics.time_s[band.back()] - lastMoving_s) +
-                             std::abs(kinematics.time_s[rest] - lastMoving_s);
-      const std::optional<double> stop_s = fitPowerLawStop(kinematics, speed, band, step);
-      if (stop_s && (*stop_s - lastMoving_s) * step > 0.0 &&
-          std::abs(*stop_s - lastMoving_s) <= reach_s) {
-        return *stop_s;
-      }
+    if (const std::optional<double> edge_s =
+            walk.fitEdge(speed, quietLevel, 4.0 * settings.movingSpeed_m_s, settings.stopFitSamples,
+                         {2.0, 4.0}, "m/s")) {
+      return *edge_s;
     }
   }
-  const std::size_t k = restSampleBelow(settings.restSpeed_m_s);
-  const double rest_s = crossing(kinematics, speed, back(k), k, settings.restSpeed_m_s);
+  const std::size_t k = walk.firstBelow(speed, settings.restSpeed_m_s, "m/s");
+  const double rest_s = crossing(kinematics, speed, walk.back(k), k, settings.restSpeed_m_s);
   std::size_t m = k;
-  while (speed[back(m)] < settings.movingSpeed_m_s) m = back(m);
-  const double moving_s = crossing(kinematics, speed, back(m), m, settings.movingSpeed_m_s);
+  while (speed[walk.back(m)] < settings.movingSpeed_m_s) m = walk.back(m);
+  const double moving_s = crossing(kinematics, speed, walk.back(m), m, settings.movingSpeed_m_s);
   return extrapolateToRest(rest_s, moving_s, settings);
 }
 
@@ -505,15 +580,14 @@ StrokeMetrics computeStrokeMetrics(const model::PutterModel& model,
       speedsFrom(kinematics, restVelocity(kinematics, phases.staticBefore, "before the swing"));
   const std::vector<double> speedAfter =
       speedsFrom(kinematics, restVelocity(kinematics, phases.staticAfter, "after the swing"));
-  metrics.takeaway_s = findRestEdge(
-      kinematics, speedBefore, fastestSample(kinematics, speedBefore, beforeFirst, top),
-      beforeFirst, -1, restSpeedRms(kinematics, speedBefore, phases.staticBefore), settings,
-      "the takeaway");
+  const SideWalk before{kinematics, fastestSample(kinematics, speedBefore, beforeFirst, top),
+                        beforeFirst, -1, "the takeaway"};
+  metrics.takeaway_s = findRestEdge(before, speedBefore, phases.staticBefore, settings);
   metrics.top_s = phases.top.time_s;
   metrics.impact_s = phases.impact.time_s;
-  metrics.finish_s = findRestEdge(
-      kinematics, speedAfter, fastestSample(kinematics, speedAfter, impact, afterLast), afterLast,
-      +1, restSpeedRms(kinematics, speedAfter, phases.staticAfter), settings, "the finish");
+  const SideWalk after{kinematics, fastestSample(kinematics, speedAfter, impact, afterLast),
+                       afterLast, +1, "the finish"};
+  metrics.finish_s = findRestEdge(after, speedAfter, phases.staticAfter, settings);
   if (!(metrics.takeaway_s < metrics.top_s) || !(metrics.finish_s > metrics.impact_s) ||
       metrics.takeaway_s < first_s || metrics.finish_s > last_s) {
     refuse("the takeaway (" + seconds(metrics.takeaway_s) + ") and the finish (" +

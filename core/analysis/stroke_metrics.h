@@ -64,8 +64,17 @@ struct StrokeMetricsSettings {
   /// hand's tremor (1-2.5 mm/s) keeps the crossings of restSpeed_m_s and movingSpeed_m_s.
   double restNoiseMargin = 30.0;
   double quietRestSpeed_m_s = 0.001;
-  /// Samples the quiet fit needs at least (>= 3); fewer falls back to the crossings.
+  /// Samples the quiet and the noisy fits need at least (>= 3); fewer falls back to the
+  /// crossings.
   std::size_t stopFitSamples = 5;
+  /// A rest is too noisy for the speed's crossings when noisySpeedMargin times its RMS speed
+  /// is above restSpeed_m_s (a marker reference: differentiated 0.3 mm noise gives about
+  /// 20 mm/s): the events then come from the head centre's distance from its rest position,
+  /// fitted as a cube of the time from noisyDisplacementMargin times its rest RMS, but at
+  /// least noisyRestDisplacement_m, upwards. Defaults 3, 5 and 0.0005 m.
+  double noisySpeedMargin = 3.0;
+  double noisyDisplacementMargin = 5.0;
+  double noisyRestDisplacement_m = 0.0005;
   /// The state at impact is extrapolated from the samples before sample impact -
   /// impactLookback_samples + 1 (>= 1). Default 1, the samples before the contact's: an IMU
   /// sample holds nothing of later times. A marker reference needs 2: its resampling onto the

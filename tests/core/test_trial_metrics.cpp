@@ -32,7 +32,7 @@ TEST(TrialMetrics, TheReferenceMetricsAgreeWithTheTruth) {
   // The simulated markers start later and stop earlier than the IMUs, with 0.3 mm noise and
   // gaps: the metrics must come from what they cover.
   double worstFace_deg = 0.0, worstPath_deg = 0.0, worstLength_mm = 0.0, worstSpeed = 0.0;
-  double worstDownswing_s = 0.0;
+  double worstDownswing_s = 0.0, worstBackswing_s = 0.0, worstFollowThrough_s = 0.0;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const sim::SimulatedTrial trial = sim::simulateTrial(putter(), {}, seed);
@@ -55,18 +55,28 @@ TEST(TrialMetrics, TheReferenceMetricsAgreeWithTheTruth) {
         worstSpeed, std::abs(reference.impactHeadSpeed_m_s / truth.impactHeadSpeed_m_s - 1.0));
     worstDownswing_s =
         std::max(worstDownswing_s, std::abs(reference.downswingTime_s - truth.downswingTime_s));
+    worstBackswing_s =
+        std::max(worstBackswing_s, std::abs(reference.backswingTime_s - truth.backswingTime_s));
+    worstFollowThrough_s = std::max(
+        worstFollowThrough_s, std::abs(reference.followThroughTime_s - truth.followThroughTime_s));
   }
   std::cout << "reference vs truth, worst of 6 trials: face " << worstFace_deg << " deg, path "
             << worstPath_deg << " deg, backswing length " << worstLength_mm << " mm, impact speed "
-            << 100.0 * worstSpeed << " %, downswing time " << worstDownswing_s << " s\n";
+            << 100.0 * worstSpeed << " %, downswing time " << worstDownswing_s
+            << " s, backswing time " << worstBackswing_s << " s, follow-through time "
+            << worstFollowThrough_s << " s\n";
   // What markers at 100 Hz with 0.3 mm noise allow at the impact, where the state is
-  // extrapolated over the lookback (measured: face 0.63 deg, path 2.7 deg, speed 9.0 %; the
-  // lengths and times come from still or slow samples and agree to a fraction of a mm).
+  // extrapolated over the lookback (measured: face 0.68 deg, path 2.8 deg, speed 9.0 %; the
+  // lengths come from still or slow samples and agree to a fraction of a mm). The times: the
+  // reference's speed at rest is noise of about 20 mm/s, so its takeaway and finish come from
+  // the displacement (measured 20 / 21 ms; from the speed's crossings 125 / 205 ms).
   EXPECT_LT(worstFace_deg, 1.0);
   EXPECT_LT(worstPath_deg, 4.0);
   EXPECT_LT(worstLength_mm, 1.0);
   EXPECT_LT(worstSpeed, 0.12);
   EXPECT_LT(worstDownswing_s, 1e-9);  // both from the same phases
+  EXPECT_LT(worstBackswing_s, 0.04);
+  EXPECT_LT(worstFollowThrough_s, 0.04);
 }
 
 TEST(TrialMetrics, TablesHoldEverySourceAndTheDifferences) {
