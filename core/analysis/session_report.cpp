@@ -196,15 +196,17 @@ ReportFigure rmseBars(const std::vector<const TrialAnalysis*>& trials, const std
   return figure;
 }
 
-/// One metric per trial, a row of dots per source, x = the trial's number (1-based).
-ReportFigure metricAcrossTrials(const ReportInput& input, const StrokeMetricField& field) {
+/// One metric per trial, a row of dots per source, x = the trial's number (1-based); the range
+/// follows the reference and `coach` (a drifting pipeline's tempo of 8 would squash theirs).
+ReportFigure metricAcrossTrials(const ReportInput& input, const StrokeMetricField& field,
+                                const std::string& coach) {
   ReportFigure figure;
   figure.title = std::string(field.label) + " across trials";
   figure.xLabel = "trial";
   figure.yLabel = field.label + std::string(field.displayUnit[0] ? " (" : "") + field.displayUnit +
                   (field.displayUnit[0] ? ")" : "");
   for (const std::string& source : metricSources(input.metrics)) {
-    ReportSeries series{source, source, {}, true};
+    ReportSeries series{source, source, {}, true, source == kReferenceSource || source == coach};
     for (std::size_t t = 0; t < input.metrics.size(); ++t) {
       const TrialMetrics& trial = input.metrics[t];
       const SourceMetrics* found = nullptr;
@@ -469,8 +471,10 @@ ReportSection trialSection(const TrialAnalysis& trial, const TrialMetrics& metri
   if (!mounts.rows.empty()) {
     mounts.note =
         "The rotation of each sensor's mount from the model's, relative to the first "
-        "sensor, as the IMU data see it (docs/FUSED_SMOOTHER.md). A marker reference "
-        "built on the model's mounts carries this error into its orientation.";
+        "sensor, as the IMU data see it (docs/FUSED_SMOOTHER.md). The trajectories and "
+        "metrics above stay at the model's mounts; applied to the model (Run > Apply the "
+        "fused mount correction, or puttkin-cli analyze --corrected-model) it serves the "
+        "other pipelines.";
     section.tables.push_back(std::move(mounts));
   }
   return section;
@@ -552,8 +556,8 @@ ReportDocument buildSessionReport(const ReportInput& input) {
       std::to_string(input.trials.size()) + " trials analysed with " +
       (pipelineList.empty() ? std::string("no pipeline") : pipelineList) +
       (anyValidated(input.trials) ? "; validated against the markers." : "; no marker reference."));
-  summary.figures.push_back(metricAcrossTrials(input, fieldNamed("tempo_ratio")));
-  summary.figures.push_back(metricAcrossTrials(input, fieldNamed("face_angle_impact_deg")));
+  summary.figures.push_back(metricAcrossTrials(input, fieldNamed("tempo_ratio"), coach));
+  summary.figures.push_back(metricAcrossTrials(input, fieldNamed("face_angle_impact_deg"), coach));
   if (anyValidated(input.trials)) {
     for (const std::string& sensor : sensorsOf(input.trials)) {
       summary.figures.push_back(rmseBars(input.trials, sensor));

@@ -1,10 +1,13 @@
 // The metrics of an analysed trial for every pipeline and for the marker reference, and the
 // CSV tables of them: the reference's metrics (markers that start later than the IMUs and
-// have gaps) against the same metrics from the simulator's truth, and the tables' layout.
+// have gaps) against the same metrics from the simulator's truth, and the tables' layout;
+// the report's figures of them.
 
 #include "core/analysis/trial_metrics.h"
 
 #include <gtest/gtest.h>
+
+#include "core/analysis/session_report.h"
 
 #include <cmath>
 #include <iostream>
@@ -119,6 +122,31 @@ TEST(TrialMetrics, ASourceWithoutMetricsSaysWhy) {
       << metrics.pipelines[0].problem;
   const io::CsvTable table = metricsTable({metrics});
   EXPECT_EQ(table.rows[0][2], "");  // unknown, not zero
+}
+
+// The summary's metric-per-trial figures are scaled to the reference and the pipeline the
+// report leads with: a drifting pipeline's dots are drawn only where they fall inside.
+TEST(SessionReport, MetricsAcrossTrialsFollowTheLeadAndTheReference) {
+  const sim::SimulatedTrial simulated = sim::simulateTrial(putter(), {}, 3);
+  const TrialAnalysis trial = analyzeTrial("trial_01", putter(), simulated.imus, &simulated.markers,
+                                           {}, {"standard", "proposed"});
+  ReportInput input;
+  input.sessionName = "test";
+  input.trials = {&trial};
+  input.metrics = {computeTrialMetrics(trial)};
+  const ReportDocument report = buildSessionReport(input);
+  ASSERT_FALSE(report.sections.empty());
+  int checked = 0;
+  for (const ReportFigure& figure : report.sections.front().figures) {
+    if (figure.title.find("across trials") == std::string::npos) continue;
+    ++checked;
+    ASSERT_EQ(figure.series.size(), 3u) << figure.title;
+    for (const ReportSeries& series : figure.series) {
+      EXPECT_EQ(series.setsRange, series.source != "standard") << figure.title << series.source;
+      EXPECT_EQ(series.points.size(), 1u) << figure.title << series.source;
+    }
+  }
+  EXPECT_EQ(checked, 2);  // tempo and face angle
 }
 
 }  // namespace
