@@ -363,6 +363,7 @@ struct SideWalk {
                                 std::size_t minSamples, const EdgeShape& shape,
                                 const std::string& unit) const {
     const std::size_t rest = firstBelow(values, level, unit);
+    if (rest == peak) return std::nullopt;  // the level is above the motion itself
     std::vector<std::size_t> band;
     double top = 4.0 * level;
     for (std::size_t k = back(rest); k != peak; k = back(k)) {

@@ -430,6 +430,34 @@ TEST(StrokeMetrics, RefusesUnusableInput) {
   EXPECT_THROW(computeStrokeMetrics(putter(), phases, good, inverted), std::invalid_argument);
 }
 
+// An estimate that drifts metres (the standard pipeline does) with a velocity too noisy for the
+// speed's crossings: the displacement's rest level then lies above the stroke itself. Once that
+// walked out of the trajectory (a crash in the report of the sample session); now it is
+// either metrics or a refusal.
+TEST(StrokeMetrics, ADriftingNoisyEstimateGivesMetricsOrARefusal) {
+  const sim::SimulatedTrial trial =
+      sim::simulateTrial(putter(), perfectSettings(openInToOutPutt()), 3);
+  const estimation::PhaseSegmentation phases = phasesFromTruth(trial.truth);
+  std::vector<Trajectory> drifting = test::truthTrajectories(trial.truth);
+  for (Trajectory& trajectory : drifting) {
+    for (Eigen::Index k = 0; k < trajectory.position_m.rows(); ++k) {
+      const double t_s = trajectory.time_s[static_cast<std::size_t>(k)];
+      // A 0.3 m sway at 0.7 Hz: its RMS over a static window, times 5, exceeds 1 m.
+      const double phase = 2.0 * kPi * 0.7 * t_s;
+      trajectory.position_m(k, 0) += 0.3 * std::sin(phase);
+      trajectory.velocity_m_s(k, 0) +=
+          0.3 * 2.0 * kPi * 0.7 * std::cos(phase) + (k % 2 == 0 ? 0.03 : -0.03);
+    }
+  }
+  try {
+    const StrokeMetrics metrics = computeStrokeMetrics(putter(), phases, drifting);
+    EXPECT_TRUE(std::isfinite(metrics.takeaway_s));
+    EXPECT_TRUE(std::isfinite(metrics.finish_s));
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("stroke metrics"), std::string::npos);
+  }
+}
+
 TEST(StrokeMetrics, StatisticsOverTrials) {
   const MetricStatistics statistics =
       metricStatistics({1.0, 2.0, std::numeric_limits<double>::quiet_NaN(), 4.0, 5.0});
