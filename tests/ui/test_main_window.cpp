@@ -353,6 +353,10 @@ class MainWindowTest : public QObject {
     QSignalSpy ran(&window, &MainWindow::runFinished);
     window.runAllTrials();
     QVERIFY(ran.wait(60000));
+    // The run's end redraws the shown trial (one 3D render, 0.1-0.2 s on software OpenGL,
+    // theWindowNeverStallsWhileASessionRuns reports it apart): let it land before the
+    // export's window opens, or it is counted as the export's stall (measured 60-180 ms).
+    QTest::qWait(500);
     QTemporaryDir folder;
     const QString pdf = folder.filePath(QStringLiteral("report.pdf"));
 
