@@ -446,6 +446,21 @@ class MainWindowTest : public QObject {
                                                         "3D view")
                                              .arg(pathPixels)));
     QVERIFY2(greyLevelSpread(window.grab().toImage()) > 5.0, "the window rendered blank");
+    // The stacked position charts share their height out evenly although the top one also
+    // carries the title and the legend (its plot was a third as tall, its axis title cut).
+    auto* tabs = window.trialPlots()->findChild<QTabWidget*>();
+    QVERIFY(tabs != nullptr);
+    const QList<puttkin::ui::ChartView*> stacked =
+        tabs->currentWidget()->findChildren<puttkin::ui::ChartView*>();
+    QCOMPARE(stacked.size(), 3);
+    double lowest_px = 1e9, highest_px = 0.0;
+    for (puttkin::ui::ChartView* chart : stacked) {
+      lowest_px = std::min(lowest_px, chart->chart()->plotArea().height());
+      highest_px = std::max(highest_px, chart->chart()->plotArea().height());
+    }
+    qInfo("position plot heights %.0f-%.0f px", lowest_px, highest_px);
+    QVERIFY2(highest_px - lowest_px < 0.15 * highest_px,
+             qPrintable(QStringLiteral("plot heights %1-%2 px").arg(lowest_px).arg(highest_px)));
   }
 
   void exportsTheResultsAsTheBatchCommandWritesThem() {

@@ -1,5 +1,6 @@
 #include "ui/plots/chart_view.h"
 
+#include <QBoxLayout>
 #include <QFileInfo>
 #include <QGraphicsLayout>
 #include <QGraphicsLineItem>
@@ -544,11 +545,45 @@ void ChartView::alignPlotAreasNow(const QVector<ChartView*>& views) {
   }
 }
 
+void ChartView::equalisePlotHeights(const QVector<ChartView*>& views) {
+  // Stacked in one box layout, each view's stretch is its chrome (title, legend, axis labels:
+  // its height less its plot area's) plus a common plot height, so that the space left after
+  // the chrome is shared equally (the top chart alone carries the title and the legend).
+  // Changes of a few pixels are left alone: each one re-lays out every chart of the stack.
+  constexpr int kToleranceStretch = 3;
+  QWidget* parent = views.isEmpty() ? nullptr : views.front()->parentWidget();
+  auto* box = parent ? qobject_cast<QBoxLayout*>(parent->layout()) : nullptr;
+  if (!box || box->direction() != QBoxLayout::TopToBottom) return;
+  int total_px = 0;
+  int chrome_px = 0;
+  QVector<int> chromes;
+  for (ChartView* view : views) {
+    if (view->parentWidget() != parent || view->chart()->plotArea().isEmpty()) return;
+    chromes.push_back(view->height() -
+                      static_cast<int>(std::lround(view->chart()->plotArea().height())));
+    total_px += view->height();
+    chrome_px += chromes.back();
+  }
+  const int plot_px = (total_px - chrome_px) / static_cast<int>(views.size());
+  if (plot_px <= 0) return;
+  for (int i = 0; i < views.size(); ++i) {
+    const int stretch = std::max(1, chromes[i] + plot_px);
+    if (std::abs(box->stretch(box->indexOf(views[i])) - stretch) > kToleranceStretch) {
+      box->setStretchFactor(views[i], stretch);
+    }
+  }
+}
+
 void ChartView::alignPlotAreas(const QVector<ChartView*>& views) {
   struct Alignment {
     bool scheduled = false;
     bool aligning = false;
+    bool heightsScheduled = false;
   };
+  // The heights a while later than the margins: re-laying out a stack right after it was
+  // filled would add that relayout to the fill's stall (measured 54 ms against 34 while a
+  // session runs).
+  constexpr int kHeightsDelayMs = 150;
   auto alignment = std::make_shared<Alignment>();
   // One pass after the layouts that reported a change are done: a chart must not be re-laid
   // out from inside its own layout.
@@ -558,8 +593,16 @@ void ChartView::alignPlotAreas(const QVector<ChartView*>& views) {
     alignPlotAreasNow(views);
     alignment->aligning = false;
   };
+  const auto equalise = [alignment, views] {
+    alignment->heightsScheduled = false;
+    equalisePlotHeights(views);
+  };
   for (ChartView* view : views) {
-    connect(view->chart(), &QChart::plotAreaChanged, view, [alignment, align, view] {
+    connect(view->chart(), &QChart::plotAreaChanged, view, [alignment, align, equalise, view] {
+      if (!alignment->heightsScheduled) {
+        alignment->heightsScheduled = true;
+        QTimer::singleShot(kHeightsDelayMs, view, equalise);
+      }
       if (alignment->aligning || alignment->scheduled) return;
       alignment->scheduled = true;
       QTimer::singleShot(0, view, align);

@@ -86,6 +86,10 @@ class ChartView : public QtCharts::QChartView {
   /// One alignment pass of `views` now, their layouts brought up to date first (an export
   /// of charts never shown cannot wait for the event loop).
   static void alignPlotAreasNow(const QVector<ChartView*>& views);
+  /// When `views` are stacked in one vertical box layout: stretch factors that give their plot
+  /// areas one height whatever each one's title and legend take (alignPlotAreas calls it
+  /// 150 ms after a layout change).
+  static void equalisePlotHeights(const QVector<ChartView*>& views);
 
  signals:
   /// The user put the cursor at time_s (s).

@@ -418,12 +418,12 @@ void TrialPlots::clearCharts() {
 
 void TrialPlots::updateTitles() {
   const bool inLab = showsLabFrame();
-  // Short enough for a third of the tab's height; the chart title spells the frame out.
-  const QString prefix = inLab ? tr("lab") : tr("nav.");
+  // Short enough for the top chart, which also holds the title and the legend (at 950 px
+  // "lab x (m)" was cut to "l..."); the chart title spells the frame out.
   const char* const axisNames[3] = {"x", "y", "z"};
   for (int axis = 0; axis < 3; ++axis) {
     valueAxisOf(positionViews_[axis])
-        ->setTitleText(tr("%1 %2 (m)").arg(prefix, QLatin1String(axisNames[axis])));
+        ->setTitleText(tr("%1 (m)").arg(QLatin1String(axisNames[axis])));
   }
   const QString frame = inLab ? tr("lab frame") : tr("navigation frame");
   valueAxisOf(heightView_)->setTitleText(tr("height above address, %1 (m)").arg(frame));
