@@ -159,7 +159,8 @@ struct FusedSettings {
   /// millimetre, and the data observe it weakly (through the rotational terms of the head's
   /// specific force, against its accelerometer bias). On the 22 simulated trials of the
   /// sample session a sigma of 0.005 found changes of 2-5 mm where the truth has none and
-  /// raised the swing position RMSE medians from 1.8 / 2.2 mm to 2.8 / 2.3 mm.
+  /// moved the mount's rotation by up to 0.4 deg, for no gain (swing position RMSE medians
+  /// 2.3 / 2.8 mm against 2.3 / 2.7 held).
   double leverArmPriorSigma_m = 0.0;
   /// Softness of the swing height band (swing.height_m), m (> 0): a sample this far outside
   /// the band costs one unit. Default 0.05: a guard against gross drift, not a measurement.
