@@ -522,6 +522,13 @@ StrokeMetrics computeStrokeMetrics(const model::PutterModel& model,
       !std::isfinite(settings.movingSpeed_m_s)) {
     refuse("the speeds need 0 < restSpeed_m_s < movingSpeed_m_s");
   }
+  const auto positive = [](double value) { return value > 0.0 && std::isfinite(value); };
+  if (!positive(settings.restNoiseMargin) || !positive(settings.quietRestSpeed_m_s) ||
+      !positive(settings.noisySpeedMargin) || !positive(settings.noisyDisplacementMargin) ||
+      !positive(settings.noisyRestDisplacement_m)) {
+    refuse("the rest margins and levels must be positive and finite");
+  }
+  if (settings.stopFitSamples < 3) refuse("stopFitSamples must be >= 3");
   if (settings.impactLookback_samples < 1) refuse("impactLookback_samples must be >= 1");
   if (settings.impactFitSamples != 0 && settings.impactFitSamples < 6) {
     refuse("impactFitSamples must be 0 or >= 6");

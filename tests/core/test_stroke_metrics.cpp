@@ -375,9 +375,10 @@ TEST(StrokeMetrics, DoNotDependOnTheFramesHeadingOrOrigin) {
 
 std::string refusalOf(const estimation::PhaseSegmentation& phases,
                       const std::vector<Trajectory>& trajectories,
-                      const model::PutterModel& model = putter()) {
+                      const model::PutterModel& model = putter(),
+                      const StrokeMetricsSettings& settings = {}) {
   try {
-    computeStrokeMetrics(model, phases, trajectories);
+    computeStrokeMetrics(model, phases, trajectories, settings);
   } catch (const std::invalid_argument& error) {
     return error.what();
   }
@@ -428,6 +429,12 @@ TEST(StrokeMetrics, RefusesUnusableInput) {
   StrokeMetricsSettings inverted;
   inverted.restSpeed_m_s = 0.05;
   EXPECT_THROW(computeStrokeMetrics(putter(), phases, good, inverted), std::invalid_argument);
+  StrokeMetricsSettings noQuietLevel;
+  noQuietLevel.quietRestSpeed_m_s = 0.0;  // a level no speed is below
+  EXPECT_TRUE(has(refusalOf(phases, good, putter(), noQuietLevel), "margins and levels"));
+  StrokeMetricsSettings twoSamples;
+  twoSamples.stopFitSamples = 2;
+  EXPECT_TRUE(has(refusalOf(phases, good, putter(), twoSamples), "stopFitSamples"));
 }
 
 // An estimate that drifts metres (the standard pipeline does) with a velocity too noisy for the
