@@ -98,9 +98,12 @@ std::string trialName(int index) {
 
 SessionWriteResult writeSimulatedSession(const model::PutterModelDocument& nominal,
                                          const SessionSimulationSettings& settings,
-                                         const std::filesystem::path& folder,
+                                         const std::filesystem::path& outputFolder,
                                          const SessionProgress& progress) {
   if (settings.trials < 1) throw std::invalid_argument("a session needs at least one trial");
+  // Absolute, so that the session file names its files relative to its own folder, not to
+  // the working directory a relative `outputFolder` was given in.
+  const std::filesystem::path folder = std::filesystem::absolute(outputFolder);
   std::filesystem::create_directories(folder / "static");
   std::filesystem::create_directories(folder / "truth");
   std::mt19937_64 random(settings.seed);

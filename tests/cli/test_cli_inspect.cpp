@@ -86,6 +86,28 @@ TEST(CliSimulate, WritesASessionAndRefusesBadArguments) {
   EXPECT_EQ(runCli("simulate --trials 0 --out " + folder.string()).exitCode, 2);
 }
 
+// A session simulated into a folder named relative to the working directory names its files
+// relative to its own folder, so it opens from anywhere (it used to repeat the folder's name).
+TEST(CliSimulate, ARelativeOutputFolderGivesASessionThatOpensFromElsewhere) {
+  const auto parent = std::filesystem::temp_directory_path() / "puttkin_cli_simulate_relative";
+  std::filesystem::remove_all(parent);
+  std::filesystem::create_directories(parent);
+  const ProcessResult simulated = runCommand("cd " + parent.string() + " && " PUTTKIN_CLI_PATH,
+                                             "simulate --trials 1 --out relative");
+  ASSERT_EQ(simulated.exitCode, 0) << simulated.err;
+  const auto session = parent / "relative" / "session.json";
+  std::ifstream file(session);
+  const nlohmann::json json = nlohmann::json::parse(file);
+  EXPECT_EQ(json["model"], "model.json");
+  EXPECT_EQ(json["trials"][0]["markers"], "trial_01/markers.csv");
+  const ProcessResult analysed =
+      runCli("batch " + session.string() + " --pipelines standard --out " +
+             (parent / "analysis").string());
+  EXPECT_EQ(analysed.exitCode, 0) << analysed.err;
+  EXPECT_TRUE(std::filesystem::exists(parent / "analysis" / "trial_01" / "summary.json"));
+  std::filesystem::remove_all(parent);
+}
+
 // --marker-gaps sets the mean number of occlusions per trial: none at 0, many more at 30.
 TEST(CliSimulate, MarkerGapsOption) {
   const auto folder = std::filesystem::temp_directory_path() / "puttkin_cli_simulate_gaps";
