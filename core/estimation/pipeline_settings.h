@@ -176,8 +176,12 @@ struct FusedSettings {
   double impactHuberScale = 3.0;
   /// Ceres iterations at most (> 0). Default 50.
   int maxIterations = 50;
-  /// Stop when an iteration lowers the cost by less than this fraction (>= 0). Default 1e-9.
-  double functionTolerance = 1e-9;
+  /// Stop when an iteration lowers the cost by less than this fraction (>= 0). Default 1e-6:
+  /// the cost is half a chi-square of tens of thousands of residuals (about 10^4 at the end),
+  /// so this stops when a step gains less than 0.01 of it. At 1e-9, 3 of 22 trials at 3x the
+  /// MTw's errors ran out of iterations creeping by 1e-9 per step, for changes below 0.05 mm
+  /// and 0.001 deg (docs/FUSED_SMOOTHER.md, "Speed").
+  double functionTolerance = 1e-6;
 };
 
 /// Everything the pipelines read.
