@@ -125,6 +125,42 @@ TEST(FusedSmoother, RecoversInjectedBiasesAndBeatsProposed) {
   RecordProperty("worstAccBiasError_m_s2", std::to_string(worstAccBiasError_m_s2));
 }
 
+/// The robustness targets of issue 7 against the truth: every IMU error of the MTw datasheet
+/// tripled (noise, start biases and their walk, scale factors, axis alignment), default
+/// settings. Against the simulator's truth, so the markers' own noise plays no part
+/// (docs/FUSED_SMOOTHER.md, "The head at 3x the IMU errors").
+TEST(FusedSmoother, ThreeTimesTheDatasheetErrorsStayWithinTheTargets) {
+  const estimation::PipelineSettings settings;
+  sim::TrialSimulationSettings simulation;
+  simulation.imuErrors = simulation.imuErrors.scaled(3.0);
+  std::vector<double> fusedPosition_m, proposedPosition_m, fusedOrientation_deg;
+  for (std::uint64_t seed = 101; seed <= 116; ++seed) {
+    const sim::SimulatedTrial trial = sim::simulateTrial(bladePutter(), simulation, seed);
+    const Scored proposed = runAndScore("proposed", trial, settings);
+    const Scored fused = runAndScore("fused", trial, settings);
+    EXPECT_EQ(fused.result.status, estimation::PipelineStatus::Ok) << fused.result.message;
+    for (std::size_t s = 0; s < trial.imus.size(); ++s) {
+      fusedPosition_m.push_back(fused.metrics[s].window.position_m);
+      proposedPosition_m.push_back(proposed.metrics[s].window.position_m);
+      fusedOrientation_deg.push_back(fused.metrics[s].window.orientation_deg());
+    }
+  }
+  const auto median = [](std::vector<double> values) {
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    return values[values.size() / 2];
+  };
+  // Swing medians over 16 trials, both sensors: position within 10 mm and a third of
+  // proposed's, orientation within 0.5 deg. Trials differ a lot at 3x (orientation 0.1-1.1
+  // deg on these 16), so fewer trials would make the median a draw. Measured: 6.0 mm against
+  // proposed's 21.5 mm, 0.32 deg.
+  EXPECT_LT(median(fusedPosition_m), 0.010);
+  EXPECT_LT(3.0 * median(fusedPosition_m), median(proposedPosition_m));
+  EXPECT_LT(median(fusedOrientation_deg), 0.5);
+  RecordProperty("medianSwingPosition_m", std::to_string(median(fusedPosition_m)));
+  RecordProperty("medianProposedSwingPosition_m", std::to_string(median(proposedPosition_m)));
+  RecordProperty("medianSwingOrientation_deg", std::to_string(median(fusedOrientation_deg)));
+}
+
 /// The largest difference between the autodiff Jacobians of `cost` at `blocks` and central
 /// differences (ceres::GradientChecker; quaternion blocks on their manifold, in its tangent
 /// space), relative to max(1, |entry|): near-zero entries are compared absolutely.
