@@ -1,5 +1,7 @@
 // puttkin-cli batch SESSION --out DIR [--jobs N] [--pipelines a,b] [--settings FILE] ...
+//                   [--corrected-model FILE]
 
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 
@@ -8,10 +10,41 @@
 #include "app/cli/options.h"
 #include "app/cli/session_run.h"
 #include "core/analysis/session_analysis.h"
+#include "core/estimation/fused_smoother.h"
 #include "core/io/analysis_writer.h"
 #include "core/io/session_file.h"
+#include "core/model/putter_model_json.h"
 
 namespace puttkin::cli {
+
+namespace {
+
+/// Writes `model` with the session's pooled fused mount correction to `file` and says what it
+/// pooled. Throws std::runtime_error when no trial's fused solve converged.
+void writeSessionCorrectedModel(const std::string& file, const model::PutterModel& model,
+                                const SessionRun& run) {
+  std::vector<const analysis::TrialAnalysis*> trials;
+  for (const analysis::TrialAnalysis& trial : run.analysed) trials.push_back(&trial);
+  const analysis::SessionMountCorrection pooled = analysis::sessionMountCorrection(trials);
+  if (pooled.trials.empty()) {
+    throw std::runtime_error("--corrected-model: no trial's fused solve converged");
+  }
+  model::PutterModelDocument corrected;
+  corrected.model = estimation::applyMountCorrections(model, pooled.corrections);
+  corrected.source["name"] =
+      "fused mount correction, median of " + std::to_string(pooled.trials.size()) + " trials";
+  model::savePutterModel(file, corrected);
+  std::cout << "corrected model: " << file << " (median of " << pooled.trials.size() << " of "
+            << run.analysed.size() << " trials)\n";
+  for (const estimation::MountCorrection& correction : pooled.corrections) {
+    std::cout << "  " << correction.sensor << " mount turned by " << std::fixed
+              << std::setprecision(2) << correction.rotation_deg.norm() << " deg ("
+              << correction.rotation_deg.x() << ", " << correction.rotation_deg.y() << ", "
+              << correction.rotation_deg.z() << ")\n";
+  }
+}
+
+}  // namespace
 
 int runBatch(const Arguments& arguments) {
   OptionParser parser("batch", "SESSION --out DIR [options]");
@@ -19,6 +52,10 @@ int runBatch(const Arguments& arguments) {
       parser.text("--out", "DIR", "folder for one sub-folder per trial and the tables (required)");
   const auto* jobs = parser.number("--jobs", "N", "trials analysed at once (default: all cores)");
   const AnalysisOptions options = declareAnalysisOptions(parser);
+  const auto* correctedModel = parser.text(
+      "--corrected-model", "FILE",
+      "write the model used with the session's fused mount correction applied (the median "
+      "over the trials whose fused solve converged; needs the fused pipeline)");
   const std::vector<std::string>* positional = parser.positionals("SESSION", 1, 1);
   if (const auto exitCode = parser.parse(arguments)) return *exitCode;
   if (!*out) {
@@ -31,10 +68,16 @@ int runBatch(const Arguments& arguments) {
         options, session.resolve(session.modelFile), analysis::staticCaptureOf(session),
         analysis::settingsFileOf(session));
     for (const std::string& note : resolved.model.notes) std::cout << "note: " << note << '\n';
+    const bool runsFused = std::find(resolved.pipelines.begin(), resolved.pipelines.end(),
+                                     "fused") != resolved.pipelines.end();
+    if (*correctedModel && !runsFused) {
+      throw std::invalid_argument("--corrected-model needs the fused pipeline's estimates");
+    }
     const std::filesystem::path outFolder(**out);
     const SessionRun run =
         analyseSession("batch", session, resolved, *jobs ? **jobs : 0.0, outFolder);
     io::writeSessionTables(outFolder, run.analysed);
+    if (*correctedModel) writeSessionCorrectedModel(**correctedModel, resolved.model.model, run);
     std::cout << run.analysed.size() << " of " << session.trials.size() << " trials analysed on "
               << run.threads << " threads in " << std::fixed << std::setprecision(2) << run.wall_s
               << " s; tables in " << (outFolder / "table.csv").string() << '\n';

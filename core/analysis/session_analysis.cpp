@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "core/analysis/trial_files.h"
+#include "core/estimation/fused_smoother.h"
 
 namespace puttkin::analysis {
 
@@ -38,6 +39,22 @@ TrialAnalysis analyzeSessionTrial(const io::Session& session, std::size_t trialI
   return analyzeTrial(trial.name, model, std::move(recordings.imus),
                       recordings.markers ? &*recordings.markers : nullptr, settings, pipelines,
                       control, trial.phases);
+}
+
+SessionMountCorrection sessionMountCorrection(const std::vector<const TrialAnalysis*>& trials) {
+  SessionMountCorrection session;
+  std::vector<std::vector<estimation::MountCorrection>> converged;
+  for (const TrialAnalysis* trial : trials) {
+    for (const estimation::PipelineResult& result : trial->pipelines) {
+      if (result.mountCorrections.empty() || result.status != estimation::PipelineStatus::Ok) {
+        continue;
+      }
+      converged.push_back(result.mountCorrections);
+      session.trials.push_back(trial->trialName);
+    }
+  }
+  session.corrections = estimation::pooledMountCorrections(converged);
+  return session;
 }
 
 }  // namespace puttkin::analysis

@@ -30,4 +30,14 @@ TrialAnalysis analyzeSessionTrial(const io::Session& session, std::size_t trialI
                                   const io::ImuReadOptions& readOptions = {},
                                   const RunControl& control = {});
 
+/// A session's mount correction: estimation::pooledMountCorrections() over the trials whose
+/// fused pipeline converged (status ok; a trial that ran out of iterations, failed or was
+/// cancelled is left out).
+struct SessionMountCorrection {
+  std::vector<estimation::MountCorrection> corrections;  ///< one per corrected sensor
+  std::vector<std::string> trials;                       ///< the trials pooled
+};
+
+SessionMountCorrection sessionMountCorrection(const std::vector<const TrialAnalysis*>& trials);
+
 }  // namespace puttkin::analysis

@@ -426,6 +426,46 @@ PipelineResult runFusedSmoother(const EstimationInput& input, const PipelineSett
   return finish(std::move(result));
 }
 
+std::vector<MountCorrection> pooledMountCorrections(
+    const std::vector<std::vector<MountCorrection>>& trials) {
+  std::vector<std::string> sensors;
+  for (const std::vector<MountCorrection>& trial : trials) {
+    for (const MountCorrection& correction : trial) {
+      if (std::find(sensors.begin(), sensors.end(), correction.sensor) == sensors.end()) {
+        sensors.push_back(correction.sensor);
+      }
+    }
+  }
+  const auto median = [](std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    const std::size_t middle = values.size() / 2;
+    return values.size() % 2 == 1 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
+  };
+  std::vector<MountCorrection> pooled;
+  for (const std::string& sensor : sensors) {
+    std::array<std::vector<double>, 6> components;  // rotation x, y, z, lever arm x, y, z
+    for (const std::vector<MountCorrection>& trial : trials) {
+      for (const MountCorrection& correction : trial) {
+        if (correction.sensor != sensor) continue;
+        for (std::size_t i = 0; i < 3; ++i) {
+          const auto axis = static_cast<Eigen::Index>(i);
+          components[i].push_back(correction.rotation_deg[axis]);
+          components[3 + i].push_back(correction.leverArm_m[axis]);
+        }
+      }
+    }
+    MountCorrection correction;
+    correction.sensor = sensor;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const auto axis = static_cast<Eigen::Index>(i);
+      correction.rotation_deg[axis] = median(components[i]);
+      correction.leverArm_m[axis] = median(components[3 + i]);
+    }
+    pooled.push_back(std::move(correction));
+  }
+  return pooled;
+}
+
 model::PutterModel applyMountCorrections(const model::PutterModel& model,
                                          const std::vector<MountCorrection>& corrections) {
   model::PutterModel corrected = model;

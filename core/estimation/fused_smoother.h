@@ -83,6 +83,15 @@ PipelineResult runFusedSmoother(const EstimationInput& input, const PipelineSett
 model::PutterModel applyMountCorrections(const model::PutterModel& model,
                                          const std::vector<MountCorrection>& corrections);
 
+/// One correction per sensor pooled over several trials' corrections (a session's fused
+/// results): the component-wise median of the rotation vectors and of the lever-arm changes
+/// over the trials that correct that sensor (an even count averages the middle two), sensors
+/// in the order they first appear. Mount errors of a degree or two compose almost additively,
+/// and a median keeps a trial whose solve went astray, or whose tape was knocked, from moving
+/// the session's model. No trials, no corrections.
+std::vector<MountCorrection> pooledMountCorrections(
+    const std::vector<std::vector<MountCorrection>>& trials);
+
 // ---------------------------------------------------------------------------------------
 // The residuals, in generic math (T is double or ceres::Jet; include <ceres/jet.h> first for
 // Jets). Orientation blocks are 4 numbers w, x, y, z (ceres::QuaternionManifold's order);

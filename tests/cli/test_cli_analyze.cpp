@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -172,6 +176,62 @@ TEST(CliBatch, RunsEveryTrialAndWritesTheTables) {
     EXPECT_TRUE(std::filesystem::exists(out / name / "summary.json")) << name;
     EXPECT_TRUE(std::filesystem::exists(out / name / "proposed" / "shaft.csv")) << name;
   }
+  std::filesystem::remove_all(session);
+  std::filesystem::remove_all(out);
+}
+
+// The session's mount correction: the per-axis median of the trials' fused corrections, applied
+// to the model the batch used.
+TEST(CliBatch, WritesTheModelWithTheSessionsMountCorrection) {
+  const auto session = freshFolder("batch_corrected_session");
+  const auto out = freshFolder("batch_corrected_out");
+  const auto model = out / "corrected.json";
+  ProcessResult result = runCli("simulate --trials 3 --seed 12 --out " + session.string());
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const std::string batch = "batch " + (session / "session.json").string() + " --out ";
+  result = runCli(batch + out.string() + " --pipelines fused --corrected-model " + model.string());
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_NE(result.out.find("median of 3 of 3 trials"), std::string::npos) << result.out;
+  std::array<std::vector<double>, 3> components;
+  for (int t = 1; t <= 3; ++t) {
+    const nlohmann::json summary = readJson(out / ("trial_0" + std::to_string(t)) / "summary.json");
+    const nlohmann::json& head = summary["pipelines"]["fused"]["mountCorrections"][0];
+    ASSERT_EQ(head["sensor"], "head");
+    for (std::size_t i = 0; i < 3; ++i) components[i].push_back(head["rotation_deg"][i]);
+  }
+  Eigen::Vector3d median_deg;
+  for (std::size_t i = 0; i < 3; ++i) {
+    std::sort(components[i].begin(), components[i].end());
+    median_deg[static_cast<Eigen::Index>(i)] = components[i][1];
+  }
+  const auto headRotation = [](const std::filesystem::path& file) {
+    const nlohmann::json model = readJson(file);
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Zero();
+    for (const nlohmann::json& sensor : model["sensors"]) {
+      if (sensor["name"] != "head") continue;
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) rotation(r, c) = sensor["rotation_sensor_to_link"][r][c];
+      }
+    }
+    return rotation;
+  };
+  // The batch calibrated the session's model from its static capture; the mount rotation is
+  // what the correction changes, and only by the median.
+  const Eigen::AngleAxisd turn(headRotation(session / "model.json").transpose() *
+                               headRotation(model));
+  EXPECT_NEAR(turn.angle() * 180.0 / 3.14159265358979, median_deg.norm(), 1e-3);
+  EXPECT_GT(median_deg.norm(), 0.1);  // the simulated head sits off its model mount
+
+  // Without the fused pipeline: refused before any work, nothing written.
+  const auto refusedOut = out / "refused";
+  const ProcessResult refused =
+      runCli(batch + refusedOut.string() + " --pipelines proposed --corrected-model " +
+             (out / "other.json").string());
+  EXPECT_EQ(refused.exitCode, 1);
+  EXPECT_NE(refused.err.find("--corrected-model needs the fused"), std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(std::filesystem::exists(out / "other.json"));
+  EXPECT_FALSE(std::filesystem::exists(refusedOut));
   std::filesystem::remove_all(session);
   std::filesystem::remove_all(out);
 }

@@ -161,6 +161,32 @@ TEST(FusedSmoother, ThreeTimesTheDatasheetErrorsStayWithinTheTargets) {
   RecordProperty("medianSwingOrientation_deg", std::to_string(median(fusedOrientation_deg)));
 }
 
+// A session's correction is the per-axis median: one trial far off does not move it.
+TEST(FusedSmoother, PooledMountCorrectionsAreThePerAxisMedian) {
+  const auto correction = [](const std::string& sensor, Eigen::Vector3d rotation_deg,
+                             Eigen::Vector3d leverArm_m) {
+    return estimation::MountCorrection{sensor, rotation_deg, leverArm_m};
+  };
+  const Eigen::Vector3d lever(0.001, 0.0, -0.002);
+  const std::vector<std::vector<estimation::MountCorrection>> trials{
+      {correction("head", {0.4, 0.3, -1.2}, lever)},
+      {correction("head", {0.5, 0.1, -1.3}, lever), correction("grip", {0.2, 0.0, 0.0}, lever)},
+      {correction("head", {4.0, -3.0, 2.0}, 10.0 * lever)},  // a solve gone astray
+      {correction("head", {0.45, 0.2, -1.25}, lever), correction("grip", {0.4, 0.2, 0.0}, lever)},
+  };
+  const std::vector<estimation::MountCorrection> pooled =
+      estimation::pooledMountCorrections(trials);
+  ASSERT_EQ(pooled.size(), 2u);
+  EXPECT_EQ(pooled[0].sensor, "head");  // sensors in the order they first appear
+  EXPECT_EQ(pooled[1].sensor, "grip");
+  // Four head trials: the mean of the middle two per axis.
+  EXPECT_NEAR((pooled[0].rotation_deg - Eigen::Vector3d(0.475, 0.15, -1.225)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((pooled[0].leverArm_m - lever).norm(), 0.0, 1e-12);
+  // Two grip trials, only in those that carry it.
+  EXPECT_NEAR((pooled[1].rotation_deg - Eigen::Vector3d(0.3, 0.1, 0.0)).norm(), 0.0, 1e-12);
+  EXPECT_TRUE(estimation::pooledMountCorrections({}).empty());
+}
+
 /// The largest difference between the autodiff Jacobians of `cost` at `blocks` and central
 /// differences (ceres::GradientChecker; quaternion blocks on their manifold, in its tangent
 /// space), relative to max(1, |entry|): near-zero entries are compared absolutely.

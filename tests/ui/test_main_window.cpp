@@ -282,6 +282,41 @@ class MainWindowTest : public QObject {
     QVERIFY(before.angularDistance(undone) < 1e-12);
   }
 
+  void appliesTheSessionsMountCorrectionAsTheMedianOfItsTrials() {
+    MainWindow window;
+    openSample(window);
+    QVERIFY(!window.applySessionMountCorrection());  // nothing estimated yet
+    QVERIFY(window.lastMessage().contains(QLatin1String("fused")));
+    window.setCheckedPipelines({QStringLiteral("fused")});
+    QSignalSpy finished(&window, &MainWindow::runFinished);
+    for (int trial : {0, 1}) {
+      window.sessionPanel()->setCurrentTrial(trial);
+      window.runSelectedTrial();
+      QVERIFY(finished.wait(60000));
+    }
+    // The median of two trials is their mean, per axis.
+    Eigen::Vector3d mean_deg = Eigen::Vector3d::Zero();
+    for (std::size_t trial : {0u, 1u}) {
+      const auto& analysis = window.document()->trials()[trial].analysis;
+      QVERIFY(analysis && !analysis->pipelines.empty());
+      QVERIFY(!analysis->pipelines[0].mountCorrections.empty());
+      mean_deg += 0.5 * analysis->pipelines[0].mountCorrections[0].rotation_deg;
+    }
+    const std::size_t head = *window.document()->model().findSensor("head");
+    const Eigen::Quaterniond before(window.document()->model().sensors[head].rotationSensorToLink);
+    QVERIFY(window.applySessionMountCorrection());
+    const Eigen::Quaterniond after(window.document()->model().sensors[head].rotationSensorToLink);
+    const double turned_deg = before.angularDistance(after) * 180.0 / 3.14159265358979323846;
+    QVERIFY2(std::abs(turned_deg - mean_deg.norm()) < 1e-6,
+             qPrintable(QStringLiteral("%1 vs %2 deg").arg(turned_deg).arg(mean_deg.norm())));
+    QVERIFY2(window.undoStack()->undoText().contains(QLatin1String("median of 2 trials")),
+             qPrintable(window.undoStack()->undoText()));
+    QCOMPARE(window.sessionPanel()->statusText(0), QStringLiteral("stale"));
+    window.undoStack()->undo();
+    const Eigen::Quaterniond undone(window.document()->model().sensors[head].rotationSensorToLink);
+    QVERIFY(before.angularDistance(undone) < 1e-12);
+  }
+
   void cancelStopsARunWithinAFractionOfASecond() {
     MainWindow window;
     openSample(window);

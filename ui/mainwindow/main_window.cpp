@@ -30,6 +30,7 @@
 #include <exception>
 #include <filesystem>
 
+#include "core/analysis/session_analysis.h"
 #include "core/analysis/trial_files.h"
 #include "core/common/resources.h"
 #include "core/estimation/fused_smoother.h"
@@ -273,6 +274,8 @@ void MainWindow::createMenusAndToolbar() {
   run->addSeparator();
   run->addAction(tr("Apply the fused &mount correction of the trial"), this,
                  &MainWindow::applyFusedMountCorrection);
+  run->addAction(tr("Apply the fused mount correction of the &session"), this,
+                 &MainWindow::applySessionMountCorrection);
   run->addSeparator();
   QMenu* pipelines = run->addMenu(tr("&Pipelines"));
   pipelines->addActions(pipelineActions_->actions());
@@ -897,19 +900,45 @@ bool MainWindow::applyFusedMountCorrection() {
               tr("Run the fused pipeline on the selected trial first: it estimates the mounts."));
     return false;
   }
+  return replaceModelWithMountCorrections(
+      fused->mountCorrections,
+      tr("%1's fused estimate").arg(QString::fromStdString(analysis->trialName)));
+}
+
+bool MainWindow::applySessionMountCorrection() {
+  std::vector<const analysis::TrialAnalysis*> analysed;
+  for (const auto& trial : document_->trials()) {
+    if (trial.analysis) analysed.push_back(trial.analysis.get());
+  }
+  const analysis::SessionMountCorrection pooled = analysis::sessionMountCorrection(analysed);
+  if (pooled.trials.empty()) {
+    showError(tr("Mount correction"),
+              tr("Run the fused pipeline on the session's trials first: it estimates the "
+                 "mounts (the session's correction is the median over the trials whose fused "
+                 "solve converged)."));
+    return false;
+  }
+  const QString origin =
+      pooled.trials.size() == 1
+          ? tr("%1's fused estimate").arg(QString::fromStdString(pooled.trials.front()))
+          : tr("the median of %1 trials' fused estimates").arg(pooled.trials.size());
+  return replaceModelWithMountCorrections(pooled.corrections, origin);
+}
+
+bool MainWindow::replaceModelWithMountCorrections(
+    const std::vector<estimation::MountCorrection>& corrections, const QString& origin) {
   try {
-    modelPanel_->replaceModel(
-        estimation::applyMountCorrections(document_->model(), fused->mountCorrections),
-        tr("Mount correction from %1").arg(QString::fromStdString(analysis->trialName)));
+    modelPanel_->replaceModel(estimation::applyMountCorrections(document_->model(), corrections),
+                              tr("Mount correction from %1").arg(origin));
   } catch (const std::exception& error) {
     showError(tr("Mount correction"), QString::fromStdString(error.what()));
     return false;
   }
-  for (const estimation::MountCorrection& mount : fused->mountCorrections) {
-    log(tr("Model: %1 mount turned by %2 deg (from %3's fused estimate); every trial is stale")
+  for (const estimation::MountCorrection& mount : corrections) {
+    log(tr("Model: %1 mount turned by %2 deg (from %3); every trial is stale")
             .arg(QString::fromStdString(mount.sensor))
             .arg(mount.rotation_deg.norm(), 0, 'f', 2)
-            .arg(QString::fromStdString(analysis->trialName)));
+            .arg(origin));
   }
   return true;
 }

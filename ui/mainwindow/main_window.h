@@ -87,6 +87,10 @@ class MainWindow : public QMainWindow {
   /// and the marker reference use the mounts the data show. False, with the reason shown,
   /// when the trial has no fused result.
   bool applyFusedMountCorrection();
+  /// The same with the session's correction: the per-axis median over every trial whose fused
+  /// solve converged (analysis::sessionMountCorrection). False, with the reason shown, when
+  /// no trial has one.
+  bool applySessionMountCorrection();
 
   /// The pipelines the Run actions run (checked in the Run menu).
   QStringList checkedPipelines() const;
@@ -138,6 +142,10 @@ class MainWindow : public QMainWindow {
   /// False when the user cancels (unsaved changes kept).
   bool maybeSave();
   void log(const QString& text);
+  /// Replaces the model by the current one with `corrections` applied (undoable), `origin`
+  /// naming where they come from in the edit's name and the log.
+  bool replaceModelWithMountCorrections(const std::vector<estimation::MountCorrection>& corrections,
+                                        const QString& origin);
   void showError(const QString& title, const QString& text);
   /// Pushes an undoable edit of the session from `before` to the current state.
   void pushSessionEdit(const QString& text, const SessionSnapshot& before);
