@@ -8,8 +8,10 @@
 #include <cstdio>
 #include <ctime>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
+#include "core/analysis/session_analysis.h"
 #include "core/analysis/session_table.h"
 #include "core/analysis/trial_series.h"
 #include "core/io/analysis_writer.h"
@@ -20,6 +22,12 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+
+/// "x, y, z" of `v` times `scale`.
+std::string vectorText(const Eigen::Vector3d& v, double scale, int decimals) {
+  return reportNumber(v.x() * scale, decimals) + ", " + reportNumber(v.y() * scale, decimals) +
+         ", " + reportNumber(v.z() * scale, decimals);
+}
 
 /// The validation errors a report shows, each over the swing.
 struct ErrorColumn {
@@ -87,6 +95,45 @@ bool anyValidated(const std::vector<const TrialAnalysis*>& trials) {
 }
 
 // ---- the session summary ----
+
+/// The session's mount correction (sessionMountCorrection) and how far the trials it pools
+/// are from it: a tape knocked between trials shows as one trial far off. Nothing when no
+/// trial's fused solve converged.
+std::optional<ReportTable> sessionMountTable(const std::vector<const TrialAnalysis*>& trials) {
+  const SessionMountCorrection pooled = sessionMountCorrection(trials);
+  if (pooled.trials.empty()) return std::nullopt;
+  ReportTable table;
+  table.title = "Mount correction of the session";
+  table.header = {"Sensor", "Rotation x, y, z (deg)", "Angle (deg)", "Trials",
+                  "Trial farthest from it (deg)"};
+  for (const estimation::MountCorrection& correction : pooled.corrections) {
+    double farthest_deg = 0.0;
+    std::string farthestTrial;
+    for (const TrialAnalysis* trial : trials) {
+      for (const estimation::PipelineResult& result : trial->pipelines) {
+        if (result.status != estimation::PipelineStatus::Ok) continue;
+        for (const estimation::MountCorrection& own : result.mountCorrections) {
+          const double distance_deg = (own.rotation_deg - correction.rotation_deg).norm();
+          if (own.sensor == correction.sensor && distance_deg > farthest_deg) {
+            farthest_deg = distance_deg;
+            farthestTrial = trial->trialName;
+          }
+        }
+      }
+    }
+    table.rows.push_back(
+        {correction.sensor, vectorText(correction.rotation_deg, 1.0, 2),
+         reportNumber(correction.rotation_deg.norm(), 2),
+         std::to_string(pooled.trials.size()) + " of " + std::to_string(trials.size()),
+         reportNumber(farthest_deg, 2) + " (" + farthestTrial + ")"});
+  }
+  table.note =
+      "Per axis, the median of the fused smoother's mount corrections over the trials whose "
+      "solve converged (docs/FUSED_SMOOTHER.md). Applied to the model (Run > Apply the fused "
+      "mount correction of the session, or puttkin-cli batch --corrected-model) it serves the "
+      "other pipelines; one trial far from it had its tape knocked or its solve go astray.";
+  return table;
+}
 
 ReportTable consistencySummary(const ReportInput& input, const std::string& pipeline) {
   const std::vector<StrokeMetricField>& fields = strokeMetricFields();
@@ -434,10 +481,6 @@ ReportSection trialSection(const TrialAnalysis& trial, const TrialMetrics& metri
   parameters.title = "Parameters";
   parameters.header = {"Pipeline", "Sensor", "Beta (rad/s)", "Gyro bias (deg/s)",
                        "Acc bias (m/s\u00b2)"};
-  const auto vectorText = [](const Eigen::Vector3d& v, double scale, int decimals) {
-    return reportNumber(v.x() * scale, decimals) + ", " + reportNumber(v.y() * scale, decimals) +
-           ", " + reportNumber(v.z() * scale, decimals);
-  };
   for (const estimation::PipelineResult& result : trial.pipelines) {
     status.rows.push_back({result.pipeline, estimation::toString(result.status),
                            reportNumber(result.objective_deg2, 4),
@@ -473,8 +516,8 @@ ReportSection trialSection(const TrialAnalysis& trial, const TrialMetrics& metri
         "The rotation of each sensor's mount from the model's, relative to the first "
         "sensor, as the IMU data see it (docs/FUSED_SMOOTHER.md). The trajectories and "
         "metrics above stay at the model's mounts; applied to the model (Run > Apply the "
-        "fused mount correction, or puttkin-cli analyze --corrected-model) it serves the "
-        "other pipelines.";
+        "fused mount correction of the trial, or puttkin-cli analyze --corrected-model) it "
+        "serves the other pipelines. The session summary pools the trials' corrections.";
     section.tables.push_back(std::move(mounts));
   }
   return section;
@@ -565,6 +608,9 @@ ReportDocument buildSessionReport(const ReportInput& input) {
   }
   if (!coach.empty()) summary.tables.push_back(consistencySummary(input, coach));
   if (anyValidated(input.trials)) summary.tables.push_back(validationSummary(input.trials));
+  if (std::optional<ReportTable> mounts = sessionMountTable(input.trials)) {
+    summary.tables.push_back(std::move(*mounts));
+  }
   document.sections.push_back(std::move(summary));
 
   for (std::size_t t = 0; t < input.trials.size(); ++t) {

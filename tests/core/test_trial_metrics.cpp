@@ -9,6 +9,7 @@
 
 #include "core/analysis/session_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <string>
@@ -147,6 +148,43 @@ TEST(SessionReport, MetricsAcrossTrialsFollowTheLeadAndTheReference) {
     }
   }
   EXPECT_EQ(checked, 2);  // tempo and face angle
+}
+
+// The summary pools the trials' fused mount corrections and names the trial farthest from
+// the pooled one; a trial whose solve did not converge is left out.
+TEST(SessionReport, TheSummaryShowsTheSessionsMountCorrection) {
+  const sim::SimulatedTrial simulated = sim::simulateTrial(putter(), {}, 3);
+  TrialAnalysis first =
+      analyzeTrial("trial_01", putter(), simulated.imus, &simulated.markers, {}, {"fused"});
+  ASSERT_EQ(first.pipelines[0].status, estimation::PipelineStatus::Ok);
+  ASSERT_EQ(first.pipelines[0].mountCorrections.size(), 1u);
+  TrialAnalysis second = first;
+  second.trialName = "trial_02";
+  second.pipelines[0].mountCorrections[0].rotation_deg += Eigen::Vector3d(1.0, 0.0, 0.0);
+  TrialAnalysis unconverged = first;
+  unconverged.trialName = "trial_03";
+  unconverged.pipelines[0].status = estimation::PipelineStatus::MaxEvaluations;
+  unconverged.pipelines[0].mountCorrections[0].rotation_deg = Eigen::Vector3d(10.0, 10.0, 10.0);
+  ReportInput input;
+  input.sessionName = "test";
+  input.trials = {&first, &second, &unconverged};
+  for (const TrialAnalysis* trial : input.trials)
+    input.metrics.push_back(computeTrialMetrics(*trial));
+  const ReportDocument report = buildSessionReport(input);
+  ASSERT_FALSE(report.sections.empty());
+  const auto& tables = report.sections.front().tables;
+  const auto mounts = std::find_if(tables.begin(), tables.end(), [](const ReportTable& table) {
+    return table.title == "Mount correction of the session";
+  });
+  ASSERT_NE(mounts, tables.end());
+  ASSERT_EQ(mounts->rows.size(), 1u);
+  // Two trials pooled: their mean per axis, each 0.5 deg from it.
+  const Eigen::Vector3d pooled_deg =
+      first.pipelines[0].mountCorrections[0].rotation_deg + Eigen::Vector3d(0.5, 0.0, 0.0);
+  EXPECT_EQ(mounts->rows[0][0], "head");
+  EXPECT_EQ(mounts->rows[0][2], reportNumber(pooled_deg.norm(), 2));
+  EXPECT_EQ(mounts->rows[0][3], "2 of 3");
+  EXPECT_EQ(mounts->rows[0][4].substr(0, 4), "0.50") << mounts->rows[0][4];
 }
 
 }  // namespace
