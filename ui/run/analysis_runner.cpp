@@ -12,7 +12,11 @@
 namespace puttkin::ui {
 namespace {
 // Often enough for a live progress bar, rarely enough not to flood the GUI's event queue.
-constexpr auto kProgressInterval = std::chrono::milliseconds(100);
+// Every repaint recomposes the whole window with the 3D view's OpenGL, 25-30 ms on software
+// OpenGL on a loaded 2-core machine, mostly spent waiting for it (the GUI thread's own work
+// is 2-10 ms of each): at 100 ms, 4 of 18 runs of the sample session stalled the window for
+// 52-59 ms; at 250 ms none of 9 did (24-48 ms).
+constexpr auto kProgressInterval = std::chrono::milliseconds(250);
 }  // namespace
 
 struct AnalysisRunner::Shared {
