@@ -36,8 +36,8 @@ struct SessionWriteResult {
 /// Simulates and writes the session into `folder` (created if needed; a relative one is taken
 /// from the working directory). The session file names its files relative to its own folder.
 /// The nominal model is written as given; the trials use a putter perturbed from it (saved in
-/// truth/). Throws
-/// std::invalid_argument for bad settings and io::WriteError when a file cannot be written.
+/// truth/). Throws std::invalid_argument for bad settings and io::WriteError when a file
+/// cannot be written.
 SessionWriteResult writeSimulatedSession(const model::PutterModelDocument& nominal,
                                          const SessionSimulationSettings& settings,
                                          const std::filesystem::path& folder,

@@ -277,6 +277,7 @@ class MainWindowTest : public QObject {
              qPrintable(QStringLiteral("%1 vs %2 deg").arg(turned_deg).arg(estimated_deg)));
     QVERIFY(turned_deg > 0.1);  // the sample session's head sits off the model's mount
     QCOMPARE(window.sessionPanel()->statusText(0), QStringLiteral("stale"));
+    QVERIFY(!window.applyFusedMountCorrection());  // stale: it would turn the mount twice
     window.undoStack()->undo();
     const Eigen::Quaterniond undone(window.document()->model().sensors[head].rotationSensorToLink);
     QVERIFY(before.angularDistance(undone) < 1e-12);
@@ -312,6 +313,9 @@ class MainWindowTest : public QObject {
     QVERIFY2(window.undoStack()->undoText().contains(QLatin1String("median of 2 trials")),
              qPrintable(window.undoStack()->undoText()));
     QCOMPARE(window.sessionPanel()->statusText(0), QStringLiteral("stale"));
+    // The stale results are relative to the old model: not applied a second time.
+    QVERIFY(!window.applySessionMountCorrection());
+    QVERIFY(window.lastMessage().contains(QLatin1String("stale")));
     window.undoStack()->undo();
     const Eigen::Quaterniond undone(window.document()->model().sensors[head].rotationSensorToLink);
     QVERIFY(before.angularDistance(undone) < 1e-12);

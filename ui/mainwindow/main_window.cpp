@@ -885,10 +885,13 @@ bool MainWindow::setPhaseBoundary(int trial, estimation::PhaseBoundary boundary,
 
 bool MainWindow::applyFusedMountCorrection() {
   const int trial = shownTrial_;
-  const analysis::TrialAnalysis* analysis =
-      trial >= 0 && static_cast<std::size_t>(trial) < document_->trialCount()
-          ? document_->trials()[static_cast<std::size_t>(trial)].analysis.get()
-          : nullptr;
+  // A stale result's corrections are relative to another model (applying them twice would
+  // turn the mount twice).
+  const analysis::TrialAnalysis* analysis = nullptr;
+  if (trial >= 0 && static_cast<std::size_t>(trial) < document_->trialCount()) {
+    const TrialState& state = document_->trials()[static_cast<std::size_t>(trial)];
+    if (!state.stale) analysis = state.analysis.get();
+  }
   const estimation::PipelineResult* fused = nullptr;
   if (analysis) {
     for (const estimation::PipelineResult& result : analysis->pipelines) {
@@ -897,7 +900,8 @@ bool MainWindow::applyFusedMountCorrection() {
   }
   if (fused == nullptr) {
     showError(tr("Mount correction"),
-              tr("Run the fused pipeline on the selected trial first: it estimates the mounts."));
+              tr("Run the fused pipeline on the selected trial first (again, when its results "
+                 "are stale): it estimates the mounts of the current model."));
     return false;
   }
   return replaceModelWithMountCorrections(
@@ -908,14 +912,14 @@ bool MainWindow::applyFusedMountCorrection() {
 bool MainWindow::applySessionMountCorrection() {
   std::vector<const analysis::TrialAnalysis*> analysed;
   for (const auto& trial : document_->trials()) {
-    if (trial.analysis) analysed.push_back(trial.analysis.get());
+    if (trial.analysis && !trial.stale) analysed.push_back(trial.analysis.get());
   }
   const analysis::SessionMountCorrection pooled = analysis::sessionMountCorrection(analysed);
   if (pooled.trials.empty()) {
     showError(tr("Mount correction"),
-              tr("Run the fused pipeline on the session's trials first: it estimates the "
-                 "mounts (the session's correction is the median over the trials whose fused "
-                 "solve converged)."));
+              tr("Run the fused pipeline on the session's trials first (again, when their "
+                 "results are stale): the session's correction is the median over the trials "
+                 "whose fused solve converged with the current model."));
     return false;
   }
   const QString origin =

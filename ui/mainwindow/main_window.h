@@ -85,11 +85,12 @@ class MainWindow : public QMainWindow {
   /// Replaces the putter model by the selected trial's with the fused smoother's mount
   /// corrections applied (undoable; every trial becomes stale), so that the other pipelines
   /// and the marker reference use the mounts the data show. False, with the reason shown,
-  /// when the trial has no fused result.
+  /// when the trial has no fused result or a stale one (from another model: applying it would
+  /// turn the mounts twice).
   bool applyFusedMountCorrection();
   /// The same with the session's correction: the per-axis median over every trial whose fused
-  /// solve converged (analysis::sessionMountCorrection). False, with the reason shown, when
-  /// no trial has one.
+  /// solve converged and whose results are not stale (analysis::sessionMountCorrection).
+  /// False, with the reason shown, when no trial has one.
   bool applySessionMountCorrection();
 
   /// The pipelines the Run actions run (checked in the Run menu).
