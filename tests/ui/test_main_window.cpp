@@ -93,6 +93,16 @@ void dragOnChart(puttkin::ui::ChartView* view, double from_s, double to_s, bool 
   send(QEvent::MouseButtonRelease, to, Qt::NoButton);
 }
 
+/// The head sensor's mount rotation in the window's current model.
+Eigen::Quaterniond headMount(MainWindow& window) {
+  const puttkin::model::PutterModel& model = window.document()->model();
+  return Eigen::Quaterniond(model.sensors[*model.findSensor("head")].rotationSensorToLink);
+}
+
+double angleBetween_deg(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+  return a.angularDistance(b) * 180.0 / 3.14159265358979323846;
+}
+
 /// A shown main window with the sample session open, errors not modal.
 void openSample(MainWindow& window) {
   window.setInteractive(false);
@@ -267,11 +277,9 @@ class MainWindowTest : public QObject {
     const auto& analysis = window.document()->trials()[0].analysis;
     QVERIFY(analysis && !analysis->pipelines.empty());
     QVERIFY(!analysis->pipelines[0].mountCorrections.empty());
-    const std::size_t head = *window.document()->model().findSensor("head");
-    const Eigen::Quaterniond before(window.document()->model().sensors[head].rotationSensorToLink);
+    const Eigen::Quaterniond before = headMount(window);
     QVERIFY(window.applyFusedMountCorrection());
-    const Eigen::Quaterniond after(window.document()->model().sensors[head].rotationSensorToLink);
-    const double turned_deg = before.angularDistance(after) * 180.0 / 3.14159265358979323846;
+    const double turned_deg = angleBetween_deg(before, headMount(window));
     const double estimated_deg = analysis->pipelines[0].mountCorrections[0].rotation_deg.norm();
     QVERIFY2(std::abs(turned_deg - estimated_deg) < 1e-6,
              qPrintable(QStringLiteral("%1 vs %2 deg").arg(turned_deg).arg(estimated_deg)));
@@ -279,8 +287,7 @@ class MainWindowTest : public QObject {
     QCOMPARE(window.sessionPanel()->statusText(0), QStringLiteral("stale"));
     QVERIFY(!window.applyFusedMountCorrection());  // stale: it would turn the mount twice
     window.undoStack()->undo();
-    const Eigen::Quaterniond undone(window.document()->model().sensors[head].rotationSensorToLink);
-    QVERIFY(before.angularDistance(undone) < 1e-12);
+    QVERIFY(before.angularDistance(headMount(window)) < 1e-12);
   }
 
   void appliesTheSessionsMountCorrectionAsTheMedianOfItsTrials() {
@@ -303,11 +310,9 @@ class MainWindowTest : public QObject {
       QVERIFY(!analysis->pipelines[0].mountCorrections.empty());
       mean_deg += 0.5 * analysis->pipelines[0].mountCorrections[0].rotation_deg;
     }
-    const std::size_t head = *window.document()->model().findSensor("head");
-    const Eigen::Quaterniond before(window.document()->model().sensors[head].rotationSensorToLink);
+    const Eigen::Quaterniond before = headMount(window);
     QVERIFY(window.applySessionMountCorrection());
-    const Eigen::Quaterniond after(window.document()->model().sensors[head].rotationSensorToLink);
-    const double turned_deg = before.angularDistance(after) * 180.0 / 3.14159265358979323846;
+    const double turned_deg = angleBetween_deg(before, headMount(window));
     QVERIFY2(std::abs(turned_deg - mean_deg.norm()) < 1e-6,
              qPrintable(QStringLiteral("%1 vs %2 deg").arg(turned_deg).arg(mean_deg.norm())));
     QVERIFY2(window.undoStack()->undoText().contains(QLatin1String("median of 2 trials")),
@@ -317,8 +322,7 @@ class MainWindowTest : public QObject {
     QVERIFY(!window.applySessionMountCorrection());
     QVERIFY(window.lastMessage().contains(QLatin1String("stale")));
     window.undoStack()->undo();
-    const Eigen::Quaterniond undone(window.document()->model().sensors[head].rotationSensorToLink);
-    QVERIFY(before.angularDistance(undone) < 1e-12);
+    QVERIFY(before.angularDistance(headMount(window)) < 1e-12);
   }
 
   void cancelStopsARunWithinAFractionOfASecond() {
