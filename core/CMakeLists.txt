@@ -95,6 +95,8 @@ add_library(puttkin_core STATIC
   sim/stroke_simulator.h
   validation/frame_alignment.cpp
   validation/frame_alignment.h
+  validation/low_pass.cpp
+  validation/low_pass.h
   validation/marker_reference.cpp
   validation/marker_reference.h
   validation/metrics.cpp

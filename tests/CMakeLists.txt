@@ -19,6 +19,7 @@ add_executable(puttkin_core_tests
   core/test_madgwick.cpp
   core/test_madgwick_broad.cpp
   core/test_malformed_inputs.cpp
+  core/test_low_pass.cpp
   core/test_marker_reference.cpp
   core/test_numeric_table_reader.cpp
   core/test_phase_segmentation.cpp

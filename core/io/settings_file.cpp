@@ -237,6 +237,7 @@ void visitFields(V& v, validation::MarkerReferenceOptions& s) {
   v.field("minMarkers", s.minMarkers);
   v.require(s.minMarkers >= 3, "minMarkers",
             [&] { return "must be at least 3, found " + std::to_string(s.minMarkers); });
+  v.field("lowPassCutoff_hz", s.lowPassCutoff_hz, Range::NonNegative);
 }
 
 template <typename V>

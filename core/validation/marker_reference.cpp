@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/validation/low_pass.h"
 #include "core/validation/rigid_fit.h"
 
 namespace puttkin::validation {
@@ -101,6 +102,54 @@ void validate(const model::PutterModel& model, const MarkerRecording& markers,
   if (!(options.maxFitRms_m > 0.0)) {
     throw std::invalid_argument("marker reference: maxFitRms_m must be positive");
   }
+  if (!(options.lowPassCutoff_hz >= 0.0) || !std::isfinite(options.lowPassCutoff_hz)) {
+    throw std::invalid_argument(
+        "marker reference: lowPassCutoff_hz must be finite and not "
+        "negative");
+  }
+}
+
+/// Frames [first, last) of the trajectory (valid, from one kind of fit) through the zero-phase
+/// low-pass. The orientation's quaternion components are filtered after making each one the
+/// same sign as the last (q and -q are one rotation) and normalised again: for the small
+/// turn within the filter's few frames that is the rotation mean to well below the noise.
+void lowPassRun(Trajectory& trajectory, std::size_t first, std::size_t last, double cutoff_hz,
+                double rate_hz) {
+  const auto n = static_cast<Eigen::Index>(last - first);
+  Eigen::MatrixXd columns(n, 7);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const std::size_t j = first + static_cast<std::size_t>(i);
+    Eigen::Vector4d q = trajectory.orientation[j].coeffs();
+    if (i > 0 && q.dot(columns.row(i - 1).head<4>().transpose()) < 0.0) q = -q;
+    columns.row(i).head<4>() = q.transpose();
+    columns.row(i).tail<3>() = trajectory.position_m.row(static_cast<Eigen::Index>(j));
+  }
+  for (Eigen::Index c = 0; c < columns.cols(); ++c) {
+    columns.col(c) = lowPassZeroPhase(columns.col(c), cutoff_hz, rate_hz);
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const std::size_t j = first + static_cast<std::size_t>(i);
+    const Eigen::Vector4d q = columns.row(i).head<4>().transpose();
+    trajectory.orientation[j].coeffs() = q.normalized();
+    trajectory.position_m.row(static_cast<Eigen::Index>(j)) = columns.row(i).tail<3>();
+  }
+}
+
+/// Each run of consecutive frames with the same accepted kind of fit through lowPassRun. A
+/// plate and a whole-putter fit differ by the model's calibration error, so a change of
+/// source ends a run rather than being smoothed into a ramp.
+void lowPassPoses(SensorReference& reference, double cutoff_hz, double rate_hz) {
+  const std::size_t frames = reference.trajectory.size();
+  std::size_t first = 0;
+  while (first < frames) {
+    const FitSource source = reference.source[first];
+    std::size_t last = first + 1;
+    while (last < frames && reference.source[last] == source) ++last;
+    if (source != FitSource::Skipped && last - first >= 2) {
+      lowPassRun(reference.trajectory, first, last, cutoff_hz, rate_hz);
+    }
+    first = last;
+  }
 }
 
 /// An empty (all invalid) trajectory of `frames` frames on the SP clock.
@@ -162,6 +211,14 @@ MarkerReference computeMarkerReference(const model::PutterModel& model,
   const model::PutterFrames body = model::forwardKinematics(model, model::zeroPose(model));
   const std::size_t firstRigidLink = model.revoluteCount();
   const std::size_t frames = markers.frameCount();
+  // The filter needs its cutoff well below the Nyquist frequency (low_pass.h).
+  const bool lowPass = options.lowPassCutoff_hz > 0.0;
+  const bool lowPassPossible = options.lowPassCutoff_hz < 0.4 * markers.rate_hz;
+  if (lowPass && !lowPassPossible) {
+    reference.notes.push_back(
+        "poses not low-passed: the " + std::to_string(options.lowPassCutoff_hz) +
+        " Hz cutoff is not below 0.4 x the recording's " + std::to_string(markers.rate_hz) + " Hz");
+  }
 
   const bool usePlate = options.mode != ReferenceMode::WholePutterOnly;
   const bool useWholePutter = options.mode != ReferenceMode::PlateOnly;
@@ -241,6 +298,11 @@ MarkerReference computeMarkerReference(const model::PutterModel& model,
       sensorReference.fitRms_m[j] = fit.rms_m;
       sensorReference.markersUsed[j] = fit.pointsUsed;
     }
+    // The sync's speeds below come from the frames' own fits, as measured (time_sync.h).
+    const std::vector<Eigen::Quaterniond> fittedOrientation = trajectory.orientation;
+    if (lowPass && lowPassPossible) {
+      lowPassPoses(sensorReference, options.lowPassCutoff_hz, markers.rate_hz);
+    }
     fillVelocity(trajectory);
     std::vector<double>& speed = sensorReference.angularSpeed_rad_s;
     speed.assign(frames, kNaN);
@@ -249,7 +311,7 @@ MarkerReference computeMarkerReference(const model::PutterModel& model,
         speed[j] = wholePutterSpeed[j];
       } else if (sensorReference.source[j - half] == FitSource::Plate &&
                  sensorReference.source[j + half] == FitSource::Plate) {
-        speed[j] = angularSpeed(trajectory.orientation[j - half], trajectory.orientation[j + half],
+        speed[j] = angularSpeed(fittedOrientation[j - half], fittedOrientation[j + half],
                                 frameTime(j - half), frameTime(j + half));
       }
     }

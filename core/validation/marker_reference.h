@@ -43,6 +43,11 @@ struct MarkerReferenceOptions {
   double maxFitRms_m = 0.002;
   /// Visible markers a fit needs, in either mode; at least 3.
   std::size_t minMarkers = 3;
+  /// The -3 dB frequency (Hz) of a zero-phase low-pass (low_pass.h) through which each
+  /// sensor's fitted poses go, over each run of consecutive frames fitted the same way (a gap,
+  /// a skipped frame or a change between plate and whole putter ends a run); 0 keeps every
+  /// frame's own fit. Not applied, with a note, unless below 0.4 x the recording's rate.
+  double lowPassCutoff_hz = 12.0;
 };
 
 /// How one frame of one sensor was obtained.

@@ -161,8 +161,17 @@ sim::SimulatedTrial* MarkerReferenceTest::trial_ = nullptr;
 const std::vector<std::string> kHeadPlateMarkers = {"back_centre", "head_plate_1", "head_plate_2",
                                                     "head_plate_3", "head_plate_4"};
 
+// Each frame's own fit, without the low-pass: its noise is the fit's, at the predicted floor.
+MarkerReferenceOptions perFrameFits(ReferenceMode mode = ReferenceMode::PlateThenWholePutter) {
+  MarkerReferenceOptions options;
+  options.mode = mode;
+  options.lowPassCutoff_hz = 0.0;
+  return options;
+}
+
 TEST_F(MarkerReferenceTest, PlateFitsMatchTheSimulatorTruth) {
-  const MarkerReference reference = computeMarkerReference(*putter_, trial_->markers);
+  const MarkerReference reference =
+      computeMarkerReference(*putter_, trial_->markers, perFrameFits());
   ASSERT_EQ(reference.sensors.size(), putter_->sensors.size());
   EXPECT_EQ(reference.rate_hz, trial_->markers.rate_hz);
   EXPECT_TRUE(reference.notes.empty());
@@ -190,9 +199,8 @@ TEST_F(MarkerReferenceTest, PlateFitsMatchTheSimulatorTruth) {
 }
 
 TEST_F(MarkerReferenceTest, WholePutterFitsMatchTheSimulatorTruth) {
-  MarkerReferenceOptions options;
-  options.mode = ReferenceMode::WholePutterOnly;
-  const MarkerReference reference = computeMarkerReference(*putter_, trial_->markers, options);
+  const MarkerReference reference = computeMarkerReference(
+      *putter_, trial_->markers, perFrameFits(ReferenceMode::WholePutterOnly));
   for (std::size_t s = 0; s < reference.sensors.size(); ++s) {
     const SensorReference& sensor = reference.sensors[s];
     EXPECT_EQ(sensor.framesByWholePutter, trial_->markers.frameCount());
@@ -204,6 +212,76 @@ TEST_F(MarkerReferenceTest, WholePutterFitsMatchTheSimulatorTruth) {
     std::cout << "  predicted orientation RMS " << predicted_rad * kRadToDeg << " deg\n";
     EXPECT_NEAR(comparison.orientationRms_rad, predicted_rad, 0.15 * predicted_rad);
     EXPECT_LT(comparison.orientationRms_rad * kRadToDeg, 0.3);
+  }
+}
+
+TEST_F(MarkerReferenceTest, TheLowPassHalvesThePlatesNoise) {
+  const MarkerReference raw =
+      computeMarkerReference(*putter_, trial_->markers, perFrameFits(), 0.1);
+  const MarkerReference smoothed =
+      computeMarkerReference(*putter_, trial_->markers, MarkerReferenceOptions{}, 0.1);
+  EXPECT_EQ(MarkerReferenceOptions{}.lowPassCutoff_hz, 12.0);
+  EXPECT_TRUE(smoothed.notes.empty());
+  for (std::size_t s = 0; s < smoothed.sensors.size(); ++s) {
+    const TruthComparison before = compareWithTruth(raw.sensors[s], s);
+    const TruthComparison after = compareWithTruth(smoothed.sensors[s], s);
+    print("per-frame fits", raw.sensors[s], before);
+    print("low-passed at 12 Hz", smoothed.sensors[s], after);
+    // White noise up to 50 Hz through a 12 Hz low-pass: about half of it stays. The stroke
+    // (a few Hz) is kept, so the error against the truth falls by about that much.
+    EXPECT_LT(after.orientationRms_rad, 0.6 * before.orientationRms_rad);
+    EXPECT_LT(after.positionRms_m, 0.7 * before.positionRms_m);
+    EXPECT_LT(after.orientationMax_rad, 0.6 * before.orientationMax_rad);
+    // Differentiated noise falls further: about (12 / 50)^(3/2) of it stays.
+    EXPECT_LT(after.velocityRms_m_s, 0.4 * before.velocityRms_m_s);
+    EXPECT_EQ(after.frames, before.frames);
+    // The time sync's speeds come from the frames' own fits, as measured (time_sync.h).
+    EXPECT_EQ(smoothed.sensors[s].angularSpeed_rad_s.size(),
+              raw.sensors[s].angularSpeed_rad_s.size());
+    for (std::size_t j = 0; j < raw.sensors[s].angularSpeed_rad_s.size(); ++j) {
+      const double expected = raw.sensors[s].angularSpeed_rad_s[j];
+      const double actual = smoothed.sensors[s].angularSpeed_rad_s[j];
+      if (std::isnan(expected)) {
+        EXPECT_TRUE(std::isnan(actual)) << "frame " << j;
+      } else {
+        EXPECT_EQ(actual, expected) << "frame " << j;
+      }
+    }
+    EXPECT_EQ(smoothed.sensors[s].fitRms_m, raw.sensors[s].fitRms_m);
+  }
+}
+
+TEST_F(MarkerReferenceTest, TheLowPassDoesNotSmoothAcrossAChangeOfFit) {
+  // The head's plate is occluded over frames [100, 150): frames 0-99 are one plate run, and
+  // low-passed exactly as a recording that ends at frame 100 gives them.
+  const MarkerRecording markers =
+      occluded({"head_plate_1", "head_plate_2", "head_plate_3"}, 100, 150);
+  MarkerRecording firstRun = markers;
+  firstRun.positions_m = markers.positions_m.topRows(100);
+  const std::size_t head = sensorIndex("head");
+  const Trajectory whole = computeMarkerReference(*putter_, markers).sensors[head].trajectory;
+  const Trajectory alone = computeMarkerReference(*putter_, firstRun).sensors[head].trajectory;
+  for (std::size_t j = 0; j < 100; ++j) {
+    const auto row = static_cast<Eigen::Index>(j);
+    EXPECT_EQ(whole.position_m.row(row), alone.position_m.row(row)) << "frame " << j;
+    EXPECT_EQ(whole.orientation[j].coeffs(), alone.orientation[j].coeffs()) << "frame " << j;
+  }
+  // And the run did go through the filter.
+  const Trajectory perFrame =
+      computeMarkerReference(*putter_, markers, perFrameFits()).sensors[head].trajectory;
+  EXPECT_GT(whole.orientation[50].angularDistance(perFrame.orientation[50]), 1e-5);
+}
+
+TEST_F(MarkerReferenceTest, SaysWhenTheRateIsTooLowForTheLowPass) {
+  MarkerRecording slow = trial_->markers;
+  slow.rate_hz = 25.0;  // 12 Hz is not below 0.4 x 25 Hz
+  const MarkerReference reference = computeMarkerReference(*putter_, slow);
+  ASSERT_EQ(reference.notes.size(), 1u);
+  EXPECT_NE(reference.notes[0].find("not low-passed"), std::string::npos) << reference.notes[0];
+  const MarkerReference perFrame = computeMarkerReference(*putter_, slow, perFrameFits());
+  for (std::size_t s = 0; s < reference.sensors.size(); ++s) {
+    EXPECT_EQ(reference.sensors[s].trajectory.position_m,
+              perFrame.sensors[s].trajectory.position_m);
   }
 }
 
@@ -333,6 +411,10 @@ TEST_F(MarkerReferenceTest, RefusesBadInputs) {
   MarkerReferenceOptions noRms;
   noRms.maxFitRms_m = 0.0;
   EXPECT_THROW(computeMarkerReference(*putter_, trial_->markers, noRms), std::invalid_argument);
+  MarkerReferenceOptions negativeCutoff;
+  negativeCutoff.lowPassCutoff_hz = -1.0;
+  EXPECT_THROW(computeMarkerReference(*putter_, trial_->markers, negativeCutoff),
+               std::invalid_argument);
   MarkerRecording noRate = trial_->markers;
   noRate.rate_hz = 0.0;
   EXPECT_THROW(computeMarkerReference(*putter_, noRate), std::invalid_argument);

@@ -98,6 +98,7 @@ void expectSameSettings(const io::AnalysisSettings& actual, const io::AnalysisSe
   PUTTKIN_EXPECT_SAME(validation.reference.mode);
   PUTTKIN_EXPECT_SAME(validation.reference.maxFitRms_m);
   PUTTKIN_EXPECT_SAME(validation.reference.minMarkers);
+  PUTTKIN_EXPECT_SAME(validation.reference.lowPassCutoff_hz);
   PUTTKIN_EXPECT_SAME(validation.sync.minOffset_s);
   PUTTKIN_EXPECT_SAME(validation.sync.maxOffset_s);
   PUTTKIN_EXPECT_SAME(validation.sync.minOverlap_s);
@@ -112,7 +113,7 @@ void expectSameSettings(const io::AnalysisSettings& actual, const io::AnalysisSe
 
 /// Keys the file holds: "format" and one leaf per field expectSameSettings() compares. A new
 /// field must be added there, in changedSettings() and in docs/SETTINGS.md.
-constexpr std::size_t kLeafCount = 68;
+constexpr std::size_t kLeafCount = 69;
 
 /// Valid settings with every field away from its default (values that need many digits
 /// where a double can hold them).
@@ -166,6 +167,7 @@ io::AnalysisSettings changedSettings() {
   s.validation.reference.mode = ReferenceMode::PlateOnly;
   s.validation.reference.maxFitRms_m = 0.0031234567890123;
   s.validation.reference.minMarkers = 4;
+  s.validation.reference.lowPassCutoff_hz = 8.5;
   s.validation.sync.minOffset_s = -1.5;
   s.validation.sync.maxOffset_s = 4.0;
   s.validation.sync.minOverlap_s = 1.5;
@@ -532,6 +534,9 @@ TEST(SettingsFile, ValuesOutsideTheirDocumentedRangesNameTheKey) {
       {"zero fit RMS",
        {{"validation", {{"reference", {{"maxFitRms_m", 0}}}}}},
        "validation.reference.maxFitRms_m: must be > 0, found 0.0"},
+      {"negative low-pass cutoff",
+       {{"validation", {{"reference", {{"lowPassCutoff_hz", -12}}}}}},
+       "validation.reference.lowPassCutoff_hz: must be >= 0, found -12.0"},
       {"zero gap",
        {{"validation", {{"resample", {{"maxGap_s", 0.0}}}}}},
        "validation.resample.maxGap_s: must be > 0, found 0.0"},

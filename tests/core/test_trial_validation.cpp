@@ -123,9 +123,12 @@ TEST(SyncSpeed, DifferencesTheSamplesHalfABaselineAway) {
 TEST(SyncSpeed, ComesFromTheWholePutterWhereItFitsElseFromThePlate) {
   const sim::SimulatedTrial& trial = defaultCase().trial;
   constexpr double kBaseline_s = 0.1;
+  // The speeds difference the frames' own fits, not the low-passed poses: compared with the
+  // poses of references without the low-pass.
   MarkerReferenceOptions wholePutterOnly, plateOnly;
   wholePutterOnly.mode = ReferenceMode::WholePutterOnly;
   plateOnly.mode = ReferenceMode::PlateOnly;
+  wholePutterOnly.lowPassCutoff_hz = plateOnly.lowPassCutoff_hz = 0.0;
   const MarkerReference best =
       computeMarkerReference(nominalPutter(), trial.markers, {}, kBaseline_s);
   const MarkerReference whole =

@@ -109,6 +109,7 @@ constexpr const char* kMPerS = "m/s";
 constexpr const char* kMetre = "m";
 constexpr const char* kSecond = "s";
 constexpr const char* kDegree = "deg";
+constexpr const char* kHertz = "Hz";
 
 // The editor limits are the documented ranges where they are closed, and otherwise wide
 // enough for any sensible value: the settings check, not the editor, says what is valid, so
@@ -336,6 +337,10 @@ SettingsFieldTable buildTable() {
            "calibration's usable limit.");
   t.integer(PUTTKIN_NUMBER_FIELD(validation.reference.minMarkers), "min markers", 3.0, 1000.0, 1.0,
             "Visible markers a fit needs (>= 3).");
+  t.number(PUTTKIN_NUMBER_FIELD(validation.reference.lowPassCutoff_hz), "low-pass cutoff", kHertz,
+           {0.0, 1000.0, 1, 1.0},
+           "-3 dB frequency of the zero-phase low-pass of the fitted poses (>= 0; 0 keeps "
+           "each frame's own fit). 12 Hz keeps a stroke and halves the markers' noise.");
   t.caption("time sync");
   t.number(PUTTKIN_NUMBER_FIELD(validation.sync.minOffset_s), "min offset", kSecond,
            {-3600.0, 3600.0, 2, 0.1},
