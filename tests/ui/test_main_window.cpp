@@ -191,6 +191,40 @@ class MainWindowTest : public QObject {
     QCOMPARE(window.document()->settings().estimation.swing.height_m.upper, 0.08);
   }
 
+  void theReferencesLowPassIsASettingThatRescoresTheTrial() {
+    MainWindow window;
+    openSample(window);
+    window.sessionPanel()->setCurrentTrial(0);
+    window.setCheckedPipelines({QStringLiteral("fused")});
+    QSignalSpy finished(&window, &MainWindow::runFinished);
+    const auto runAndScoreHead = [&]() {
+      finished.clear();
+      window.runSelectedTrial();
+      if (!finished.wait(60000)) return -1.0;
+      const puttkin::ui::TrialState& state = window.document()->trials()[0];
+      if (state.analysis == nullptr || state.analysis->validations.size() != 1) return -1.0;
+      const std::size_t head = *state.analysis->input.model.findSensor("head");
+      return state.analysis->validations[0].sensors.at(head).metrics.window.orientation_deg();
+    };
+    QCOMPARE(window.document()->settings().validation.reference.lowPassCutoff_hz, 12.0);
+    const double lowPassed_deg = runAndScoreHead();
+    QVERIFY(lowPassed_deg > 0.0);
+
+    // Each frame's own fit, as a researcher would compare: the trial is stale until run again,
+    // and then scores the markers' noise too (0.3 mm on a head plate: about 0.4 deg per frame).
+    QVERIFY(window.settingsPanel()->setNumber(
+        QStringLiteral("validation.reference.lowPassCutoff_hz"), 0.0));
+    QCOMPARE(window.sessionPanel()->statusText(0), QStringLiteral("stale"));
+    const double perFrame_deg = runAndScoreHead();
+    QVERIFY(perFrame_deg > 0.0);
+    QVERIFY2(perFrame_deg > lowPassed_deg + 0.05,
+             qPrintable(QStringLiteral("per-frame fits %1 deg, low-passed %2 deg")
+                            .arg(perFrame_deg)
+                            .arg(lowPassed_deg)));
+    window.undoStack()->undo();
+    QCOMPARE(window.document()->settings().validation.reference.lowPassCutoff_hz, 12.0);
+  }
+
   void dragsAPhaseBoundaryToOverrideTheDetection() {
     MainWindow window;
     window.resize(1500, 950);
