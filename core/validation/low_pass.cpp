@@ -67,7 +67,8 @@ void validate(double cutoff_hz, double rate_hz) {
     throw std::invalid_argument("low-pass: the sample rate must be positive, found " +
                                 std::to_string(rate_hz) + " Hz");
   }
-  if (!std::isfinite(cutoff_hz) || cutoff_hz <= 0.0 || cutoff_hz >= 0.4 * rate_hz) {
+  if (!std::isfinite(cutoff_hz) || cutoff_hz <= 0.0 ||
+      cutoff_hz >= kMaxLowPassCutoffPerRate * rate_hz) {
     throw std::invalid_argument("low-pass: the cutoff must be above 0 and below 0.4 x the " +
                                 std::to_string(rate_hz) + " Hz rate, found " +
                                 std::to_string(cutoff_hz) + " Hz");

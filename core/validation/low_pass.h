@@ -19,11 +19,15 @@
 
 namespace puttkin::validation {
 
+/// The highest cutoff, as a fraction of the sample rate, that lowPassZeroPhase accepts: the
+/// pre-warped design stays well away from the Nyquist frequency.
+inline constexpr double kMaxLowPassCutoffPerRate = 0.4;
+
 /// `series` (uniformly sampled at rate_hz) through the zero-phase low-pass at cutoff_hz (the
 /// -3 dB frequency of the double pass). NaN samples stay NaN, and each run of finite samples
 /// between them is filtered separately; a run of one sample is returned unchanged. Throws
 /// std::invalid_argument unless rate_hz is positive and finite and 0 < cutoff_hz <
-/// 0.4 rate_hz (the pre-warped design stays well away from the Nyquist frequency).
+/// kMaxLowPassCutoffPerRate x rate_hz.
 Eigen::VectorXd lowPassZeroPhase(const Eigen::VectorXd& series, double cutoff_hz, double rate_hz);
 
 }  // namespace puttkin::validation

@@ -103,9 +103,7 @@ void validate(const model::PutterModel& model, const MarkerRecording& markers,
     throw std::invalid_argument("marker reference: maxFitRms_m must be positive");
   }
   if (!(options.lowPassCutoff_hz >= 0.0) || !std::isfinite(options.lowPassCutoff_hz)) {
-    throw std::invalid_argument(
-        "marker reference: lowPassCutoff_hz must be finite and not "
-        "negative");
+    throw std::invalid_argument("marker reference: lowPassCutoff_hz must be finite and >= 0");
   }
 }
 
@@ -211,9 +209,9 @@ MarkerReference computeMarkerReference(const model::PutterModel& model,
   const model::PutterFrames body = model::forwardKinematics(model, model::zeroPose(model));
   const std::size_t firstRigidLink = model.revoluteCount();
   const std::size_t frames = markers.frameCount();
-  // The filter needs its cutoff well below the Nyquist frequency (low_pass.h).
   const bool lowPass = options.lowPassCutoff_hz > 0.0;
-  const bool lowPassPossible = options.lowPassCutoff_hz < 0.4 * markers.rate_hz;
+  const bool lowPassPossible =
+      options.lowPassCutoff_hz < kMaxLowPassCutoffPerRate * markers.rate_hz;
   if (lowPass && !lowPassPossible) {
     reference.notes.push_back(
         "poses not low-passed: the " + std::to_string(options.lowPassCutoff_hz) +
