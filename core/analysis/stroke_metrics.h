@@ -69,12 +69,15 @@ struct StrokeMetricsSettings {
   std::size_t stopFitSamples = 5;
   /// A rest is too noisy for the speed's crossings when noisySpeedMargin times its RMS speed
   /// is above restSpeed_m_s (a marker reference: differentiated 0.3 mm noise gives about
-  /// 20 mm/s): the events then come from the head centre's distance from its rest position,
-  /// fitted as a cube of the time from noisyDisplacementMargin times its rest RMS, but at
-  /// least noisyRestDisplacement_m, upwards. Defaults 3, 5 and 0.0005 m.
+  /// 20 mm/s per frame, 6 mm/s low-passed at 12 Hz): the events then come from the head
+  /// centre's distance from its rest position, fitted as a cube of the time from
+  /// noisyDisplacementMargin times its rest RMS, but at least noisyRestDisplacement_m, upwards.
+  /// Defaults 3, 5 and 0.001 m: the reference's low-pass spreads the start of the motion over
+  /// about a frame each way, and at 0.5 mm the fit began inside that spread (takeaway 33 ms
+  /// off at worst on 12 simulated trials, 19 ms from 1 mm; per-frame fits 20 ms either way).
   double noisySpeedMargin = 3.0;
   double noisyDisplacementMargin = 5.0;
-  double noisyRestDisplacement_m = 0.0005;
+  double noisyRestDisplacement_m = 0.001;
   /// The state at impact is extrapolated from the samples before sample impact -
   /// impactLookback_samples + 1 (>= 1). Default 1, the samples before the contact's: an IMU
   /// sample holds nothing of later times. A marker reference needs 2: its resampling onto the

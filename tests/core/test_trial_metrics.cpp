@@ -70,10 +70,10 @@ TEST(TrialMetrics, TheReferenceMetricsAgreeWithTheTruth) {
             << " s, backswing time " << worstBackswing_s << " s, follow-through time "
             << worstFollowThrough_s << " s\n";
   // What markers at 100 Hz with 0.3 mm noise, low-passed at 12 Hz, allow at the impact, where
-  // the state is extrapolated over the lookback (measured: face 0.51 deg, path 2.7 deg, speed
+  // the state is extrapolated over the lookback (measured: face 0.51 deg, path 2.6 deg, speed
   // 8.1 %; the lengths come from still or slow samples and agree to a fraction of a mm). The
   // times: the reference's speed at rest is noise of about 6 mm/s, so its takeaway and finish
-  // come from the displacement (measured backswing 33 ms, follow-through 8 ms; from the speed's
+  // come from the displacement (measured backswing 19 ms, follow-through 11 ms; from the speed's
   // crossings of per-frame fits 125 / 205 ms).
   EXPECT_LT(worstFace_deg, 1.0);
   EXPECT_LT(worstPath_deg, 4.0);
