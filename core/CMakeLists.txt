@@ -28,6 +28,7 @@ add_library(puttkin_core STATIC
   common/resources.cpp
   common/resources.h
   common/run_control.h
+  common/statistics.h
   estimation/phase_segmentation.cpp
   estimation/phase_segmentation.h
   estimation/pipeline.cpp

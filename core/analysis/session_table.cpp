@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
+
+#include "core/common/statistics.h"
 
 namespace puttkin::analysis {
 namespace {
@@ -52,9 +55,7 @@ Statistic describe(std::vector<double> values) {
   double squares = 0.0;
   for (double v : values) squares += (v - s.mean) * (v - s.mean);
   s.std = values.size() > 1 ? std::sqrt(squares / static_cast<double>(values.size() - 1)) : nan;
-  std::sort(values.begin(), values.end());
-  const std::size_t middle = values.size() / 2;
-  s.median = values.size() % 2 == 1 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
+  s.median = median(std::move(values));
   return s;
 }
 

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/common/statistics.h"
 #include "core/estimation/strapdown.h"
 
 namespace puttkin::estimation {
@@ -436,11 +437,6 @@ std::vector<MountCorrection> pooledMountCorrections(
       }
     }
   }
-  const auto median = [](std::vector<double> values) {
-    std::sort(values.begin(), values.end());
-    const std::size_t middle = values.size() / 2;
-    return values.size() % 2 == 1 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
-  };
   std::vector<MountCorrection> pooled;
   for (const std::string& sensor : sensors) {
     std::array<std::vector<double>, 6> components;  // rotation x, y, z, lever arm x, y, z
