@@ -24,6 +24,7 @@ add_executable(puttkin_core_tests
   core/test_numeric_table_reader.cpp
   core/test_phase_segmentation.cpp
   core/pipeline_scoring.h
+  core/test_pipeline_registry.cpp
   core/test_pipelines.cpp
   core/test_putter_model.cpp
   core/test_putter_model_json.cpp

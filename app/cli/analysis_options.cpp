@@ -53,12 +53,7 @@ ResolvedAnalysisOptions resolveAnalysisOptions(
     std::stringstream list(**options.pipelines);
     std::string name;
     while (std::getline(list, name, ',')) {
-      const auto& known = estimation::pipelineNames();
-      if (std::find(known.begin(), known.end(), name) == known.end()) {
-        throw std::invalid_argument("unknown pipeline '" + name +
-                                    "' (known: standard, partial, proposed, fused)");
-      }
-      resolved.pipelines.push_back(name);
+      resolved.pipelines.push_back(estimation::findPipeline(name).name);
     }
     if (resolved.pipelines.empty()) throw std::invalid_argument("--pipelines names no pipeline");
   }

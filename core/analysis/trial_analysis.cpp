@@ -100,11 +100,7 @@ TrialAnalysis analyzeTrial(const std::string& trialName, const model::PutterMode
                            const io::AnalysisSettings& settings,
                            const std::vector<std::string>& pipelines, const RunControl& control,
                            const estimation::PhaseOverride& phaseOverride) {
-  if (imus.size() != model.sensors.size()) {
-    throw std::invalid_argument("trial '" + trialName + "': " + std::to_string(imus.size()) +
-                                " IMU recordings for " + std::to_string(model.sensors.size()) +
-                                " model sensors");
-  }
+  estimation::checkSensorCount(model, imus.size());  // before the alignment reads names
   std::vector<std::string> names;
   for (const model::Sensor& sensor : model.sensors) names.push_back(sensor.name);
   TrialAnalysis analysis;
@@ -115,11 +111,8 @@ TrialAnalysis analyzeTrial(const std::string& trialName, const model::PutterMode
   analysis.input.phases =
       estimation::applyPhaseOverride(analysis.input.phases, phaseOverride, analysis.input.imus[0]);
   if (!phaseOverride.empty()) analysis.notes.push_back("phase boundaries set by hand");
-  for (const std::string& name : pipelines) {
-    if (control.cancelRequested()) break;
-    analysis.pipelines.push_back(
-        estimation::runPipeline(name, analysis.input, settings.estimation, control));
-  }
+  analysis.pipelines =
+      estimation::runPipelines(pipelines, analysis.input, settings.estimation, control);
   if (markers == nullptr) return analysis;
   analysis.reference =
       validation::prepareReference(model, *markers, analysis.input.imus, settings.validation);

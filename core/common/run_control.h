@@ -4,6 +4,7 @@
 // the computation polls it between units of work that each take well under 100 ms, and then
 // returns what it has with a "cancelled" status instead of throwing its work away.
 
+#include <algorithm>
 #include <atomic>
 #include <functional>
 #include <string>
@@ -25,28 +26,49 @@ class CancelToken {
   std::atomic<bool> cancelled_{false};
 };
 
-/// One report of an optimiser: evaluation count so far, objective and largest constraint
-/// violation at the last evaluated point (in the units of the pipeline's report; 0 when
-/// feasible or unconstrained).
-struct OptimiserProgress {
-  std::string stage;  ///< what is running, e.g. "proposed"
+/// One progress report: what runs now and how much of the whole computation is done, so that
+/// a progress bar over it never restarts or rescales between its stages.
+struct RunProgress {
+  std::string stage;      ///< what is running, e.g. "proposed"
+  double fraction = 0.0;  ///< of the whole computation, in [0, 1], never decreasing
+  /// For people, when the stage is an optimiser: its evaluation (or iteration) count within
+  /// the stage, the objective and the largest constraint violation at its last point (in the
+  /// units of the pipeline's report; 0 when feasible or unconstrained). 0 otherwise.
   int evaluation = 0;
-  int maxEvaluations = 0;
   double objective = 0.0;
   double maxViolation = 0.0;
 };
 
 /// Called on the computing thread; keep it short (a GUI posts the value to its own thread).
-using OptimiserProgressCallback = std::function<void(const OptimiserProgress&)>;
+using RunProgressCallback = std::function<void(const RunProgress&)>;
 
 /// What a long computation is given to report and to stop. Both members may be empty/null.
 struct RunControl {
-  OptimiserProgressCallback progress;
+  RunProgressCallback progress;
   const CancelToken* cancel = nullptr;
 
   bool cancelRequested() const { return cancel != nullptr && cancel->cancelRequested(); }
-  void report(const OptimiserProgress& value) const {
+  void report(const RunProgress& value) const {
     if (progress) progress(value);
+  }
+  /// The control of one part of this computation, the part spanning fractions [begin, end]
+  /// of the whole (0 <= begin <= end <= 1): the part reports its own fraction in [0, 1] (values
+  /// outside are clipped), the caller receives it mapped into [begin, end]. Same cancel token.
+  RunControl part(double begin, double end) const {
+    RunControl inner;
+    inner.cancel = cancel;
+    if (progress) {
+      inner.progress = [whole = progress, begin, end](const RunProgress& value) {
+        RunProgress mapped = value;
+        // Exactly `end` at 1 and never above it: the next part starts there.
+        mapped.fraction =
+            value.fraction >= 1.0
+                ? end
+                : std::min(end, begin + (end - begin) * std::max(value.fraction, 0.0));
+        whole(mapped);
+      };
+    }
+    return inner;
   }
 };
 

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -101,7 +100,9 @@ class ProgressCallback final : public ceres::IterationCallback {
       : control_(control), maxIterations_(maxIterations) {}
 
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
-    control_.report({"fused", summary.iteration, maxIterations_, summary.cost, 0.0});
+    const double budgetUsed =
+        std::min(1.0, static_cast<double>(summary.iteration) / maxIterations_);
+    control_.report({"fused", budgetUsed, summary.iteration, summary.cost, 0.0});
     return control_.cancelRequested() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
   }
 
@@ -355,18 +356,15 @@ void requireFinite(const EstimationInput& input) {
 }  // namespace
 
 PipelineResult runFusedSmoother(const EstimationInput& input, const PipelineSettings& settings,
-                                const RunControl& control) {
-  const auto started = std::chrono::steady_clock::now();
-  PipelineResult proposed = runPipeline("proposed", input, settings, control);
-  const auto finish = [&started](PipelineResult result) {
+                                const PipelineResult& proposed, const RunControl& control) {
+  const auto finish = [](PipelineResult result) {
     result.pipeline = "fused";
-    result.runtime_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return result;
   };
   if (proposed.status == PipelineStatus::Cancelled || proposed.status == PipelineStatus::Failed) {
-    proposed.message = "the proposed start stopped: " + proposed.message;
-    return finish(std::move(proposed));
+    PipelineResult stopped = proposed;
+    stopped.message = "the proposed start stopped: " + proposed.message;
+    return finish(std::move(stopped));
   }
   requireFinite(input);
 
@@ -403,10 +401,11 @@ PipelineResult runFusedSmoother(const EstimationInput& input, const PipelineSett
   }
   if (!allFinite(states) ||
       (result.status == PipelineStatus::Failed && !(summary.final_cost < summary.initial_cost))) {
-    proposed.status = PipelineStatus::Failed;
-    proposed.message = "the smoother failed (" + summary.message + "); the proposed start kept";
-    proposed.evaluations = result.evaluations;
-    return finish(std::move(proposed));
+    PipelineResult kept = proposed;
+    kept.status = PipelineStatus::Failed;
+    kept.message = "the smoother failed (" + summary.message + "); the proposed start kept";
+    kept.evaluations = result.evaluations;
+    return finish(std::move(kept));
   }
   result.message = (result.status == PipelineStatus::Cancelled ? "cancelled: " : "") +
                    summary.message + " (cost " + std::to_string(summary.initial_cost) + " -> " +

@@ -1,7 +1,8 @@
 #pragma once
-// The "fused" pipeline (issue 7, docs/FUSED_SMOOTHER.md): a batch smoother of the whole trial
-// over both IMUs on one rigid putter, solved by Ceres (sparse normal Cholesky,
-// Levenberg-Marquardt) from the proposed pipeline's result.
+// The "fused" pipeline: a batch smoother of the whole trial over all IMUs on one rigid putter,
+// solved by Ceres (sparse normal Cholesky, Levenberg-Marquardt) from the proposed pipeline's
+// result. docs/FUSED_SMOOTHER.md describes the method, its choices and what they were
+// measured to do.
 //
 // States, one set per IMU sample k: the orientation q_k of the first model sensor (the
 // reference, the shaft: sensor-to-navigation, Hamilton w-x-y-z, on ceres::QuaternionManifold),
@@ -11,16 +12,14 @@
 // change e_s of its lever arm (r_1s' = r_1s + e_s, reference frame; held at zero unless
 // FusedSettings::leverArmPriorSigma_m > 0) with respect to the model. And the small rotations of
 // every gyroscope's and every other accelerometer's axes within its housing (the datasheet's
-// alignment error; the reference accelerometer's axes define its housing): the two gyroscopes see
-// one body rate and so measure the relative rotation of their axes very precisely, but a
-// gyroscope's axes sit 0.1 deg from its accelerometer's. Without them the mount followed the
-// gyroscopes' axes (0.3-0.4 deg off the housing, simulated) and the reference's tilt was pulled
-// half way after it by the other accelerometer.
+// alignment error; the reference accelerometer's axes define its housing): two gyroscopes on
+// one body measure the relative rotation of their axes precisely, and those sit up to 0.1 deg
+// from the accelerometers'.
 //
 // Residuals (each divided by its sigma from FusedSettings):
 //  - gyroscope of sensor s over [t_{k-1}, t_k]: (R_1s' G_s)^T Log(q_{k-1}^-1 q_k) / dt = the
-//    measured rate (the mean of samples k-1 and k with GyroIntegration::IntervalMean, METHOD
-//    section 11) - b_w,s;
+//    measured rate (the mean of samples k-1 and k with GyroIntegration::IntervalMean: MTw
+//    samples are interval means, docs/PIPELINES.md) - b_w,s;
 //  - accelerometer of sensor s at sample k: f_k - b_a,s = (R_1s' A_s)^T (R_k^T (a_k - g) +
 //    alpha_k x r_1s' + w_k x (w_k x r_1s')), w and alpha from the neighbouring orientations
 //    (A_s = identity and r_1s = 0 for the reference, at every sample; the others at every
@@ -57,23 +56,26 @@
 
 namespace puttkin::estimation {
 
-/// Runs the fused smoother (pipeline "fused"). The proposed pipeline runs first (its progress
-/// reports carry the stage "proposed"), then the smoother (stage "fused", one report per Ceres
-/// iteration; OptimiserProgress::evaluation is the iteration). A cancel request stops it
-/// within one iteration (tens of milliseconds) with status Cancelled and the last iterate.
-/// result.evaluations is the smoother's iteration count, result.objective_deg2 the squared
-/// angle of the estimated relative mount from the model's (J of pipeline.h for a rigid body),
-/// result.mountCorrections one entry per sensor after the first. The trajectories are the
-/// putter's pose at the model's sensor frames (the model's mounts and lever arms), like every
-/// other pipeline's and like a marker reference built from the model; sensor s's own frame is
-/// its trajectory turned by its correction, R Exp(d), its origin moved by the lever-arm change.
-/// So a sensor taped off its model mount does not show up as an orientation error, and the
-/// stroke metrics read the putter, not the tape. Status: Ok on convergence,
-/// MaxEvaluations when FusedSettings::maxIterations ran out, Failed (with the proposed start
-/// kept) when Ceres fails. Throws std::invalid_argument for invalid settings or input, as
-/// runPipeline().
+/// Runs the fused smoother (pipeline "fused") from `proposed`, the proposed pipeline's result
+/// on the same input and settings (pipelineRegistry() hands it over; runPipeline("fused", ...)
+/// runs it first). Progress: one report per Ceres iteration, stage "fused", fraction
+/// iteration / FusedSettings::maxIterations, RunProgress::evaluation the iteration, objective
+/// Ceres' cost. A cancel request stops it within one iteration (tens of milliseconds) with
+/// status Cancelled and the last iterate. result.evaluations is the smoother's iteration count,
+/// result.objective_deg2 the squared angle (deg^2) of the estimated relative mount from the
+/// model's (J of pipeline.h for a rigid body), result.mountCorrections one entry per sensor
+/// after the first. The trajectories are the putter's pose at the model's sensor frames (the
+/// model's mounts and lever arms), like every other pipeline's and like a marker reference
+/// built from the model; sensor s's own frame is its trajectory turned by its correction,
+/// R Exp(d), its origin moved by the lever-arm change. So a sensor taped off its model mount
+/// does not show up as an orientation error, and the stroke metrics read the putter, not the
+/// tape. Status: Ok on convergence, MaxEvaluations when FusedSettings::maxIterations ran out,
+/// Failed (with the proposed start kept) when Ceres fails; a cancelled or failed `proposed`
+/// comes back as it is, its message prefixed. Expects input and settings checked as
+/// runPipelines() does; throws std::invalid_argument for a non-finite recording or a swing
+/// sensor the model lacks.
 PipelineResult runFusedSmoother(const EstimationInput& input, const PipelineSettings& settings,
-                                const RunControl& control = {});
+                                const PipelineResult& proposed, const RunControl& control = {});
 
 /// `model` with the corrections applied: each named sensor's rotation turned by its rotation
 /// vector (R_sensorToLink' = R_sensorToLink Exp(d), the sensor's frame) and its origin moved by

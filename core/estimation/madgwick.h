@@ -3,12 +3,13 @@
 // sample integrates the gyroscope's quaternion rate and subtracts beta times the normalised
 // gradient of the misfit between the measured and the predicted gravity direction
 // (S. Madgwick, "An efficient orientation filter for inertial and inertial/magnetic sensor
-// arrays", 2010). METHOD section 4; validation: docs/MADGWICK_VALIDATION.md.
+// arrays", 2010). Its place in the pipelines: docs/PIPELINES.md; its validation against the
+// published code and real data: docs/MADGWICK_VALIDATION.md.
 //
 // The arithmetic is that of x-io's MadgwickAHRSupdateIMU (the published C code) in the
 // scalar type T, with an exact 1/sqrt in place of the fast inverse square root. With
-// T = double and GyroIntegration::LatestSample it reproduces the published algorithm
-// (3.3e-15 per quaternion component on real data, docs/MADGWICK_VALIDATION.md).
+// T = double and GyroIntegration::LatestSample it reproduces the published algorithm to
+// round-off (docs/MADGWICK_VALIDATION.md).
 //
 // Why a template: the optimiser differentiates a whole filter pass with respect to beta and
 // the gyro bias by running it with T = ceres::Jet. The only branches are the reference's
@@ -47,8 +48,8 @@ enum class GyroIntegration {
   LatestSample,
   /// The mean of samples k-1 and k over [t_{k-1}, t_k] (the trapezoid rule): second-order
   /// accurate when sample k stands for the rate around t_k (an instant, or a mean over an
-  /// interval centred on t_k). METHOD section 11: MTw samples are interval means, and the
-  /// latest sample alone costs about 0.05 deg. The two modes differ by a half-period shift
+  /// interval centred on t_k). MTw samples are interval means (docs/PIPELINES.md), and there
+  /// the latest sample alone lags by half a period. The two modes differ by a half-period shift
   /// of the output in time: which one fits is a question of the data's time stamps (on
   /// BROAD, time-aligned by its authors, LatestSample fits; docs/MADGWICK_VALIDATION.md).
   /// Before the first update after a reset or setState there is no sample k-1: that first
@@ -70,9 +71,9 @@ struct MadgwickParams {
   double samplePeriod_s = 0.01;
   /// Subtracted from every gyroscope sample, rad/s, sensor frame. Default zero.
   Eigen::Matrix<T, 3, 1> gyroBias_rad_s = Eigen::Matrix<T, 3, 1>::Zero();
-  /// Default IntervalMean: Puttkin's sensors are MTw (METHOD section 11), and its sync
-  /// (METHOD section 7) aligns the gyro rate itself with the optical angular speed, which
-  /// makes sample k the rate at t_k. LatestSample reproduces the published code.
+  /// Default IntervalMean: Puttkin's sensors are MTw, and its time sync aligns the gyro rate
+  /// itself with the optical angular speed, which makes sample k the rate at t_k
+  /// (docs/MADGWICK_VALIDATION.md). LatestSample reproduces the published code.
   GyroIntegration gyroIntegration = GyroIntegration::IntervalMean;
 };
 
@@ -86,7 +87,7 @@ struct MadgwickState {
   std::optional<Eigen::Matrix<T, 3, 1>> previousGyro_rad_s;
 };
 
-/// The orientation at the start of a recording from its static window (METHOD section 4):
+/// The orientation at the start of a recording from its static window (docs/PIPELINES.md):
 /// roll and pitch put the mean specific force over rows [firstSample, firstSample +
 /// sampleCount) of `acc_m_s2` along world +z, and the yaw is 0 (Z-Y-X angles: q = Rz(0)
 /// Ry(pitch) Rx(roll); at pitch +-90 deg the roll is taken as 0). Throws

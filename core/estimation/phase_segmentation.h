@@ -2,9 +2,9 @@
 // Phase segmentation of one putting stroke from the two IMUs' own signals (no markers, no
 // truth): the static window at address, the swing, the static window at the finish, the top
 // of the backswing and the impact. The pipelines need the static windows for the filter's
-// initial tilt and gyro offset and for their constraints (METHOD sections 4 and 6), the swing
+// initial tilt and gyro offset and for their constraints (docs/PIPELINES.md), the swing
 // for the head-height constraint and the swing-phase errors, and the events for tempo and
-// impact metrics (METHOD section 10).
+// impact metrics (docs/STROKE_METRICS.md).
 //
 // How:
 //  - Static: the centred moving mean of the gyro norm |w| of BOTH IMUs is below a threshold.
@@ -26,7 +26,7 @@
 //    of the contact (about 95 % within one sample; tests/core/test_phase_segmentation.cpp): the
 //    3 ms contact lies inside one sample, and the ring can cancel part of its jump there.
 //
-// Samples are taken as interval means (MTw, METHOD section 11): sample k stands for
+// Samples are taken as interval means (MTw, docs/PIPELINES.md): sample k stands for
 // [t_k - dt/2, t_k + dt/2].
 //
 // Threads: a pure function; call it from any thread.

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "core/estimation/fused_smoother.h"
@@ -16,12 +17,8 @@ namespace puttkin::estimation {
 namespace {
 
 void checkInput(const EstimationInput& input) {
+  checkSensorCount(input.model, input.imus.size());
   const std::size_t sensorCount = input.model.sensors.size();
-  if (sensorCount < 2 || input.imus.size() != sensorCount) {
-    throw std::invalid_argument("pipeline: " + std::to_string(input.imus.size()) +
-                                " IMU recordings for a model with " + std::to_string(sensorCount) +
-                                " sensors (need one per sensor, at least two)");
-  }
   const ImuRecording& first = input.imus[0];
   for (std::size_t sensor = 0; sensor < sensorCount; ++sensor) {
     const ImuRecording& imu = input.imus[sensor];
@@ -115,6 +112,18 @@ std::vector<SensorEstimate> estimates(const EstimationInput& input,
   return result;
 }
 
+PipelineStatus statusOf(SqpStatus status) {
+  switch (status) {
+    case SqpStatus::Converged: return PipelineStatus::Ok;
+    case SqpStatus::Stalled: return PipelineStatus::Stalled;
+    case SqpStatus::MaxEvaluations: return PipelineStatus::MaxEvaluations;
+    case SqpStatus::Infeasible: return PipelineStatus::Infeasible;
+    case SqpStatus::Cancelled: return PipelineStatus::Cancelled;
+    case SqpStatus::Failed: return PipelineStatus::Failed;
+  }
+  return PipelineStatus::Failed;
+}
+
 struct Solved {
   std::vector<SensorParameters<double>> parameters;
   SqpResult result;
@@ -200,12 +209,17 @@ Solved solveProposed(const EstimationInput& input, const PipelineSettings& setti
   Solved best;
   double bestMerit = std::numeric_limits<double>::infinity();
   int evaluations = 0;
-  for (std::vector<SensorParameters<double>>& start :
-       proposedStarts(input, settings, orientationFit)) {
-    Solved solved = solve(input, settings, std::move(start), FreeParameters{true, true, true}, true,
-                          control, "proposed");
+  std::vector<std::vector<SensorParameters<double>>> starts =
+      proposedStarts(input, settings, orientationFit);
+  const double share = 1.0 / static_cast<double>(starts.size());
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    // Each start its share of the progress: the second runs only when the first tilted.
+    const RunControl startControl =
+        control.part(share * static_cast<double>(i), share * static_cast<double>(i + 1));
+    Solved solved = solve(input, settings, std::move(starts[i]), FreeParameters{true, true, true},
+                          true, startControl, "proposed");
     evaluations += solved.result.evaluations;
-    const PipelineStatus status = solved.result.status;
+    const SqpStatus status = solved.result.status;
     const double merit = proposedMerit(input, settings, solved.parameters);
     const bool first = evaluations == solved.result.evaluations;
     const bool tilted =
@@ -214,21 +228,208 @@ Solved solveProposed(const EstimationInput& input, const PipelineSettings& setti
       best = std::move(solved);
       bestMerit = merit;
     }
-    if (!tilted || status == PipelineStatus::Cancelled || status == PipelineStatus::Failed) break;
+    if (!tilted || status == SqpStatus::Cancelled || status == SqpStatus::Failed) break;
   }
   best.result.evaluations = evaluations;
   return best;
 }
 
+/// The result at `parameters`: J and every sensor's trajectory filled in.
+PipelineResult resultAt(const EstimationInput& input, const PipelineSettings& settings,
+                        const std::vector<SensorParameters<double>>& parameters,
+                        PipelineResult result) {
+  const StrokeProblem atResult(input, settings, parameters, FreeParameters{false, false, false},
+                               false);
+  result.objective_deg2 = atResult.evaluate(Eigen::VectorXd()).relativeOrientation_deg2;
+  result.sensors = estimates(input, settings, parameters);
+  return result;
+}
+
+/// A solve's outcome as a pipeline result at its parameters.
+PipelineResult resultOf(const EstimationInput& input, const PipelineSettings& settings,
+                        Solved solved) {
+  PipelineResult result;
+  result.status = statusOf(solved.result.status);
+  result.message = solved.result.message;
+  result.evaluations = solved.result.evaluations;
+  result.maxViolation = solved.result.maxViolation;
+  result.constraints = std::move(solved.constraints);
+  return resultAt(input, settings, solved.parameters, std::move(result));
+}
+
+/// The parameters a result was computed with (exactly: the same numbers).
+std::vector<SensorParameters<double>> parametersOf(const PipelineResult& result) {
+  std::vector<SensorParameters<double>> parameters;
+  for (const SensorEstimate& sensor : result.sensors) {
+    SensorParameters<double> p;
+    p.beta_rad_s = sensor.beta_rad_s;
+    p.gyroBias_rad_s = sensor.gyroBias_rad_s;
+    p.accBias_m_s2 = sensor.accBias_m_s2;
+    parameters.push_back(p);
+  }
+  return parameters;
+}
+
+PipelineResult runStandard(const EstimationInput& input, const PipelineSettings& settings,
+                           const UpstreamResults& /*upstream*/, const RunControl& /*control*/) {
+  PipelineResult result;
+  result.status = PipelineStatus::Ok;
+  result.message = "fixed parameters";
+  return resultAt(input, settings, standardParameters(input, settings, nullptr), std::move(result));
+}
+
+/// The orientation fit: beta and the gyro biases, bounds only.
+PipelineResult runPartial(const EstimationInput& input, const PipelineSettings& settings,
+                          const UpstreamResults& /*upstream*/, const RunControl& control) {
+  return resultOf(input, settings,
+                  solve(input, settings, standardParameters(input, settings, &settings.bounds),
+                        FreeParameters{true, true, false}, false, control, "partial"));
+}
+
+/// From the orientation fit (partial), adds the accelerometer biases and the constraints: the
+/// orientation fit is nearly independent of b_a, and from its point the constraints are
+/// mostly met by b_a, rather than by tilting the filters. A stopped orientation fit is the
+/// result as it is. `evaluations` counts the orientation fit's too.
+PipelineResult runProposed(const EstimationInput& input, const PipelineSettings& settings,
+                           const UpstreamResults& upstream, const RunControl& control) {
+  const PipelineResult& orientationFit = *upstream.at(0);
+  if (orientationFit.status == PipelineStatus::Cancelled ||
+      orientationFit.status == PipelineStatus::Failed) {
+    return orientationFit;
+  }
+  PipelineResult result = resultOf(
+      input, settings, solveProposed(input, settings, parametersOf(orientationFit), control));
+  result.evaluations += orientationFit.evaluations;
+  return result;
+}
+
+PipelineResult runFused(const EstimationInput& input, const PipelineSettings& settings,
+                        const UpstreamResults& upstream, const RunControl& control) {
+  return runFusedSmoother(input, settings, *upstream.at(0), control);
+}
+
+/// One run of some pipelines: the plan (every pipeline needed, upstream first), each one's
+/// share of the progress, and the results computed so far.
+class PipelineRun {
+ public:
+  PipelineRun(const std::vector<std::string>& names, const EstimationInput& input,
+              const PipelineSettings& settings, const RunControl& control,
+              const std::vector<PipelineDefinition>& registry)
+      : input_(input), settings_(settings), control_(control), registry_(registry) {
+    for (const std::string& name : names) {
+      std::vector<std::string> path;
+      plan(name, path);
+    }
+    double total_ms = 0.0;
+    for (const Step& step : steps_) total_ms += step.definition->expectedCost_ms;
+    double done_ms = 0.0;
+    for (Step& step : steps_) {
+      step.begin = done_ms / total_ms;
+      done_ms += step.definition->expectedCost_ms;
+      step.end = done_ms / total_ms;
+    }
+    if (steps_.empty()) return;
+    if (const std::string problem = findProblem(settings); !problem.empty()) {
+      throw std::invalid_argument("pipeline settings: " + problem);
+    }
+    checkInput(input);
+  }
+
+  /// Pipeline `name`'s result (one of the names given), computed with its upstream ones on
+  /// the first call.
+  const PipelineResult& result(const std::string& name) { return compute(indexOf(name)); }
+
+ private:
+  struct Step {
+    const PipelineDefinition* definition = nullptr;
+    std::vector<std::size_t> upstream;  ///< indices into steps_
+    double begin = 0.0;                 ///< progress fraction at its start
+    double end = 0.0;
+    std::optional<PipelineResult> result;
+    double own_s = 0.0;  ///< its own runtime
+  };
+
+  std::size_t indexOf(const std::string& name) const {
+    for (std::size_t i = 0; i < steps_.size(); ++i) {
+      if (steps_[i].definition->name == name) return i;
+    }
+    throw std::logic_error("pipeline run: '" + name + "' is not in the plan");
+  }
+
+  /// Adds `name` to the plan after its upstream pipelines; `path` are the pipelines that
+  /// start from it (to refuse a cycle).
+  std::size_t plan(const std::string& name, std::vector<std::string>& path) {
+    for (std::size_t i = 0; i < steps_.size(); ++i) {
+      if (steps_[i].definition->name == name) return i;
+    }
+    if (std::find(path.begin(), path.end(), name) != path.end()) {
+      throw std::invalid_argument("pipeline '" + name + "' starts from itself");
+    }
+    const PipelineDefinition& definition = findPipeline(name, registry_);
+    if (!(definition.expectedCost_ms > 0.0)) {
+      throw std::invalid_argument("pipeline '" + name + "': expected cost must be > 0");
+    }
+    path.push_back(name);
+    Step step;
+    step.definition = &definition;
+    for (const std::string& upstream : definition.upstream) {
+      step.upstream.push_back(plan(upstream, path));
+    }
+    path.pop_back();
+    steps_.push_back(std::move(step));
+    return steps_.size() - 1;
+  }
+
+  const PipelineResult& compute(std::size_t index) {
+    if (steps_[index].result) return *steps_[index].result;
+    UpstreamResults upstream;
+    for (std::size_t u : steps_[index].upstream) upstream.push_back(&compute(u));
+    Step& step = steps_[index];
+    const std::string& name = step.definition->name;
+    const RunControl control = control_.part(step.begin, step.end);
+    // No report after a cancel request: the caller may be tearing down what it reports to.
+    if (!control.cancelRequested()) control.report({name, 0.0});
+    const auto started = std::chrono::steady_clock::now();
+    PipelineResult result = step.definition->run(input_, settings_, upstream, control);
+    step.own_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    result.pipeline = name;
+    std::vector<bool> counted(steps_.size(), false);
+    result.runtime_s = runtimeWithUpstream_s(index, counted);
+    if (!control.cancelRequested()) control.report({name, 1.0});
+    step.result = std::move(result);
+    return *step.result;
+  }
+
+  /// The own runtimes of step `index` and of every step it starts from, each once.
+  double runtimeWithUpstream_s(std::size_t index, std::vector<bool>& counted) const {
+    if (counted[index]) return 0.0;
+    counted[index] = true;
+    double total_s = steps_[index].own_s;
+    for (std::size_t u : steps_[index].upstream) total_s += runtimeWithUpstream_s(u, counted);
+    return total_s;
+  }
+
+  const EstimationInput& input_;
+  const PipelineSettings& settings_;
+  const RunControl& control_;
+  const std::vector<PipelineDefinition>& registry_;
+  std::vector<Step> steps_;  ///< upstream before downstream
+};
+
 }  // namespace
+
+void checkSensorCount(const model::PutterModel& model, std::size_t imuCount) {
+  const std::size_t sensorCount = model.sensors.size();
+  if (sensorCount < 2 || imuCount != sensorCount) {
+    throw std::invalid_argument(std::to_string(imuCount) + " IMU recordings for a model with " +
+                                std::to_string(sensorCount) +
+                                " sensors (need one per sensor, at least two)");
+  }
+}
 
 EstimationInput makeEstimationInput(const model::PutterModel& model, std::vector<ImuRecording> imus,
                                     const PhaseSegmentationSettings& settings) {
-  if (imus.size() != model.sensors.size() || imus.size() < 2) {
-    throw std::invalid_argument("pipeline: " + std::to_string(imus.size()) +
-                                " IMU recordings for a model with " +
-                                std::to_string(model.sensors.size()) + " sensors");
-  }
+  checkSensorCount(model, imus.size());
   EstimationInput input;
   input.model = model;
   input.phases = segmentPhases(imus[0], imus[1], settings);
@@ -248,55 +449,57 @@ const char* toString(PipelineStatus status) {
   return "failed";
 }
 
+const std::vector<PipelineDefinition>& pipelineRegistry() {
+  // Expected costs: the median runtimes of docs/PIPELINES.md and docs/FUSED_SMOOTHER.md
+  // ("Speed"), each without its upstream's.
+  static const std::vector<PipelineDefinition> registry = {
+      {"standard", {}, 4.0, runStandard},
+      {"partial", {}, 45.0, runPartial},
+      {"proposed", {"partial"}, 96.0, runProposed},
+      {"fused", {"proposed"}, 117.0, runFused},
+  };
+  return registry;
+}
+
 const std::vector<std::string>& pipelineNames() {
-  static const std::vector<std::string> names = {"standard", "partial", "proposed", "fused"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> result;
+    for (const PipelineDefinition& definition : pipelineRegistry()) {
+      result.push_back(definition.name);
+    }
+    return result;
+  }();
   return names;
+}
+
+const PipelineDefinition& findPipeline(const std::string& name,
+                                       const std::vector<PipelineDefinition>& registry) {
+  std::string known;
+  for (const PipelineDefinition& definition : registry) {
+    if (definition.name == name) return definition;
+    known += (known.empty() ? "" : ", ") + definition.name;
+  }
+  throw std::invalid_argument("unknown pipeline '" + name + "' (known: " + known + ")");
+}
+
+std::vector<PipelineResult> runPipelines(const std::vector<std::string>& names,
+                                         const EstimationInput& input,
+                                         const PipelineSettings& settings,
+                                         const RunControl& control,
+                                         const std::vector<PipelineDefinition>& registry) {
+  PipelineRun run(names, input, settings, control, registry);
+  std::vector<PipelineResult> results;
+  for (const std::string& name : names) {
+    if (control.cancelRequested()) break;
+    results.push_back(run.result(name));
+  }
+  return results;
 }
 
 PipelineResult runPipeline(const std::string& name, const EstimationInput& input,
                            const PipelineSettings& settings, const RunControl& control) {
-  const auto started = std::chrono::steady_clock::now();
-  if (const std::string problem = findProblem(settings); !problem.empty()) {
-    throw std::invalid_argument("pipeline settings: " + problem);
-  }
-  checkInput(input);
-  if (name == "fused") return runFusedSmoother(input, settings, control);
-  PipelineResult result;
-  result.pipeline = name;
-  std::vector<SensorParameters<double>> parameters;
-  if (name == "standard") {
-    parameters = standardParameters(input, settings, nullptr);
-    result.status = PipelineStatus::Ok;
-    result.message = "fixed parameters";
-  } else if (name == "partial" || name == "proposed") {
-    // Partial: the orientation fit. Proposed starts from it and adds the accelerometer biases
-    // and the constraints: the orientation fit is nearly independent of b_a, and from its
-    // point the constraints are mostly met by b_a, rather than by tilting the filters.
-    Solved solved = solve(input, settings, standardParameters(input, settings, &settings.bounds),
-                          FreeParameters{true, true, false}, false, control, name);
-    if (name == "proposed" && solved.result.status != PipelineStatus::Cancelled &&
-        solved.result.status != PipelineStatus::Failed) {
-      const int orientationEvaluations = solved.result.evaluations;
-      solved = solveProposed(input, settings, solved.parameters, control);
-      solved.result.evaluations += orientationEvaluations;
-    }
-    parameters = solved.parameters;
-    result.status = solved.result.status;
-    result.message = solved.result.message;
-    result.evaluations = solved.result.evaluations;
-    result.maxViolation = solved.result.maxViolation;
-    result.constraints = std::move(solved.constraints);
-  } else {
-    throw std::invalid_argument("unknown pipeline '" + name +
-                                "' (known: standard, partial, proposed, fused)");
-  }
-  const StrokeProblem atResult(input, settings, parameters, FreeParameters{false, false, false},
-                               false);
-  result.objective_deg2 = atResult.evaluate(Eigen::VectorXd()).relativeOrientation_deg2;
-  result.sensors = estimates(input, settings, parameters);
-  result.runtime_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  return result;
+  PipelineRun run({name}, input, settings, control, pipelineRegistry());
+  return run.result(name);
 }
 
 }  // namespace puttkin::estimation

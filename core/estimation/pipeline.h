@@ -1,23 +1,25 @@
 #pragma once
-// The estimation pipelines (METHOD section 6, thesis section 5): from the IMU recordings of
-// one trial and the putter model, each sensor's orientation, velocity and position in one
-// navigation frame, and the parameters that produced them.
+// The estimation pipelines (docs/PIPELINES.md): from the IMU recordings of one trial and the
+// putter model, each sensor's orientation, velocity and position in one navigation frame, and
+// the parameters that produced them. Each is an entry of pipelineRegistry(), naming the
+// pipelines whose results it starts from, so that a run computes every one once.
 //
 //  - "standard": a fixed beta for every IMU, gyro bias = mean gyro over the static window
 //    before the swing, no accelerometer bias, no optimisation.
 //  - "partial": beta and gyro bias per IMU (4 each) minimising the relative-orientation
 //    objective, bounds only.
-//  - "proposed": beta, gyro and accelerometer bias per IMU (7 each, 14 for two IMUs), the
-//    same objective, bounds and the thesis' constraints (pipeline_settings.h), by SQP.
+//  - "proposed": from partial's result, beta, gyro and accelerometer bias per IMU (7 each, 14
+//    for two IMUs), the same objective, bounds and the thesis' constraints
+//    (pipeline_settings.h), by SQP.
 //  - "fused": not a filter but a batch smoother of the whole trial over all IMUs on one rigid
 //    putter, with the biases and the mount of every sensor relative to the first, by Ceres
-//    from the proposed result (fused_smoother.h).
+//    from proposed's result (fused_smoother.h).
 //
-// Objective (thesis section 3.3.2): J = mean over samples of angle(R_1 R_1k, R_k)^2 for every
-// IMU k > 1, with R_1k the model's rotation of sensor k into sensor 1 (the first model
-// sensor), reported in deg^2. Every IMU's heading is tied to the first's at the end of the
-// first static window (strapdown.h), and every sensor's position starts at the first sensor's
-// position plus the model's lever arm, so that all sensors share one navigation frame.
+// Objective: J = mean over samples of angle(R_1 R_1k, R_k)^2 for every IMU k > 1, with R_1k
+// the model's rotation of sensor k into sensor 1 (the first model sensor), reported in deg^2.
+// Every IMU's heading is tied to the first's at the end of the first static window
+// (strapdown.h), and every sensor's position starts at the first sensor's position plus the
+// model's lever arm, so that all sensors share one navigation frame.
 //
 // A pipeline never throws its work away: a solve that does not converge, cannot meet its
 // constraints or is cancelled returns its best point with a status and a reason. Exceptions
@@ -29,6 +31,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -50,8 +53,8 @@ struct EstimationInput {
 };
 
 /// Segments the phases of `imus` (the first two model sensors: shaft, head) and returns the
-/// input. Throws std::invalid_argument when the IMU count differs from the model's sensor
-/// count, or as segmentPhases(); PhaseError when there is no stroke.
+/// input. Throws std::invalid_argument as checkSensorCount() or segmentPhases(); PhaseError
+/// when there is no stroke.
 EstimationInput makeEstimationInput(const model::PutterModel& model, std::vector<ImuRecording> imus,
                                     const PhaseSegmentationSettings& settings = {});
 
@@ -112,14 +115,65 @@ struct PipelineResult {
   std::vector<MountCorrection> mountCorrections;
 };
 
-/// The pipelines this build offers, in the order they are usually run: "standard",
-/// "partial", "proposed", "fused".
+/// The results a pipeline starts from, parallel to its PipelineDefinition::upstream: each
+/// points at that upstream pipeline's finished result.
+using UpstreamResults = std::vector<const PipelineResult*>;
+
+/// One entry of the pipeline registry.
+struct PipelineDefinition {
+  std::string name;  ///< as in summary.json and on the command line, e.g. "proposed"
+  /// The pipelines whose results this one starts from; they run first, each once per run.
+  std::vector<std::string> upstream;
+  /// Its own share of a run's work (its upstream not included), in milliseconds on a 6 s
+  /// trial (docs/PIPELINES.md, "Speed"): only the progress fractions depend on it. > 0.
+  double expectedCost_ms = 1.0;
+  /// Computes the pipeline from checked input and settings and its upstream results.
+  /// Progress goes to `control` as fractions of this pipeline's own work. The registry's
+  /// runner sets `pipeline` and `runtime_s` of the returned result.
+  std::function<PipelineResult(const EstimationInput& input, const PipelineSettings& settings,
+                               const UpstreamResults& upstream, const RunControl& control)>
+      run;
+};
+
+/// The pipelines this build offers, in the order they are usually run (every entry after its
+/// upstream ones): "standard", "partial", "proposed" (from partial), "fused" (from proposed).
+const std::vector<PipelineDefinition>& pipelineRegistry();
+
+/// The names of pipelineRegistry(), in its order.
 const std::vector<std::string>& pipelineNames();
 
-/// Runs pipeline `name` on `input`. Progress goes to control.progress on this thread; a
-/// cancel request stops it within one evaluation (milliseconds; fused: within one Ceres
-/// iteration, tens of milliseconds). Throws std::invalid_argument
-/// for an unknown name, invalid settings (findProblem) or input (counts, alignment).
+/// The entry named `name` in `registry`. Throws std::invalid_argument for an unknown name,
+/// listing the registry's names.
+const PipelineDefinition& findPipeline(
+    const std::string& name, const std::vector<PipelineDefinition>& registry = pipelineRegistry());
+
+/// Throws std::invalid_argument unless there are as many IMU recordings as the model has
+/// sensors, and at least two (the pipelines tie every sensor to the first).
+void checkSensorCount(const model::PutterModel& model, std::size_t imuCount);
+
+/// Runs the pipelines `names` on `input`, and the pipelines they start from, in dependency
+/// order (upstream first, otherwise in the order of `names`), each once, and hands each its
+/// upstream results. Returns the results of `names` only, in that order; a name given twice
+/// gets two copies of one result. Every result's runtime_s is the time from the input to it,
+/// its upstream pipelines' time included, and its `evaluations` as that pipeline documents.
+///
+/// Progress goes to control.progress on this thread: one report as each pipeline starts
+/// (fraction at its start) and ends, and its optimiser's reports in between, the fraction
+/// over the whole run (each pipeline weighted by its expectedCost_ms), from 0 to 1, never
+/// decreasing. A cancel request stops the running pipeline within one evaluation
+/// (milliseconds; fused: within one Ceres iteration, tens of milliseconds) with status
+/// Cancelled, and no further pipeline of `names` starts: the result then holds the first
+/// results of `names` only. Throws std::invalid_argument for an unknown name (before any
+/// work), invalid settings (findProblem) or input (counts, alignment, phases), when `names`
+/// is not empty.
+std::vector<PipelineResult> runPipelines(
+    const std::vector<std::string>& names, const EstimationInput& input,
+    const PipelineSettings& settings, const RunControl& control = {},
+    const std::vector<PipelineDefinition>& registry = pipelineRegistry());
+
+/// Runs pipeline `name` on `input`, after the pipelines it starts from, as runPipelines():
+/// progress, cancel and exceptions as there, except that a cancel request made before the
+/// call still returns a result (status Cancelled, or Ok for a pipeline that does not poll).
 PipelineResult runPipeline(const std::string& name, const EstimationInput& input,
                            const PipelineSettings& settings, const RunControl& control = {});
 

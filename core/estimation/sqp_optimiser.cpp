@@ -77,7 +77,11 @@ struct SolveState {
       bestViolation = violation;
       bestMerit = merit;
     }
-    control->report({stage, evaluations, settings->maxEvaluations, f, violation});
+    const double budgetUsed =
+        settings->maxEvaluations > 0
+            ? std::min(1.0, static_cast<double>(evaluations) / settings->maxEvaluations)
+            : 1.0;
+    control->report({stage, budgetUsed, evaluations, f, violation});
     if (control->cancelRequested()) nlopt_force_stop(optimiser);
   }
 };
@@ -187,7 +191,7 @@ SqpResult minimiseSqp(const SmoothProblem& problem, const OptimiserSettings& set
   } catch (const std::exception& error) {
     SqpResult failed;
     failed.x = x.head(n).cwiseProduct(problem.typicalScale);
-    failed.status = PipelineStatus::Failed;
+    failed.status = SqpStatus::Failed;
     failed.message = std::string("evaluation at the start point failed: ") + error.what();
     return failed;
   }
@@ -222,30 +226,30 @@ SqpResult minimiseSqp(const SmoothProblem& problem, const OptimiserSettings& set
   result.maxViolation = state.bestViolation;
   const bool feasible = state.bestViolation <= settings.feasibilityTolerance;
   if (!state.error.empty()) {
-    result.status = PipelineStatus::Failed;
+    result.status = SqpStatus::Failed;
     result.message = "evaluation failed: " + state.error;
   } else if (code == NLOPT_FORCED_STOP) {
-    result.status = PipelineStatus::Cancelled;
+    result.status = SqpStatus::Cancelled;
     result.message = "cancelled after " + std::to_string(state.evaluations) + " evaluations";
   } else if (code == NLOPT_MAXEVAL_REACHED) {
-    result.status = PipelineStatus::MaxEvaluations;
+    result.status = SqpStatus::MaxEvaluations;
     result.message = "stopped after " + std::to_string(settings.maxEvaluations) + " evaluations";
   } else if (code < 0 && code != NLOPT_ROUNDOFF_LIMITED) {
-    result.status = PipelineStatus::Failed;
+    result.status = SqpStatus::Failed;
     result.message = std::string("NLopt: ") + nlopt_result_to_string(code);
   } else if (!feasible) {
-    result.status = PipelineStatus::Infeasible;
+    result.status = SqpStatus::Infeasible;
     result.message = "converged with constraints violated by up to " +
                      std::to_string(state.bestViolation) + " band widths";
   } else if (code == NLOPT_ROUNDOFF_LIMITED) {
-    result.status = PipelineStatus::Stalled;
+    result.status = SqpStatus::Stalled;
     result.message = "no further progress (round-off) after " + std::to_string(state.evaluations) +
                      " evaluations";
   } else {
-    result.status = PipelineStatus::Ok;
+    result.status = SqpStatus::Converged;
     result.message = "converged after " + std::to_string(state.evaluations) + " evaluations";
   }
-  if (result.status == PipelineStatus::MaxEvaluations && !feasible) {
+  if (result.status == SqpStatus::MaxEvaluations && !feasible) {
     result.message +=
         "; constraints violated by up to " + std::to_string(state.bestViolation) + " band widths";
   }

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "core/common/run_control.h"
-#include "core/estimation/pipeline.h"
+#include "core/estimation/pipeline_settings.h"
 
 namespace puttkin::estimation {
 
@@ -42,17 +42,28 @@ struct SmoothProblem {
       evaluate;
 };
 
+/// Why a solve stopped. Every status keeps the best point (see the header comment).
+enum class SqpStatus {
+  Converged,       ///< a tolerance was met with every constraint met
+  Stalled,         ///< no further progress (round-off), every constraint met
+  MaxEvaluations,  ///< the evaluation budget ran out
+  Infeasible,      ///< converged with some constraint violated
+  Cancelled,       ///< stopped on request
+  Failed,          ///< NLopt failed or an evaluation threw; the message says which
+};
+
 struct SqpResult {
   Eigen::VectorXd x;  ///< the best point (see the header comment); the start if none was evaluated
   double objective = 0.0;
   double maxViolation = 0.0;  ///< max(0, max c) at x
   int evaluations = 0;
-  PipelineStatus status = PipelineStatus::Failed;
+  SqpStatus status = SqpStatus::Failed;
   std::string message;
 };
 
 /// Minimises `problem`. The start is clipped into the bounds. A constraint counts as met when
-/// c <= settings.feasibilityTolerance. Progress reports carry `stage`. Exceptions thrown by
+/// c <= settings.feasibilityTolerance. Progress: one report per evaluation, carrying `stage`,
+/// the fraction evaluations / settings.maxEvaluations of the budget. Exceptions thrown by
 /// problem.evaluate stop the solve and come back as status Failed with their message (the
 /// best point so far kept). Throws std::invalid_argument when sizes disagree or a bound pair
 /// is inverted.

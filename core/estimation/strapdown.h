@@ -1,7 +1,7 @@
 #pragma once
-// Strapdown navigation (METHOD section 5): the accelerometer's specific force rotated into
+// Strapdown navigation (docs/PIPELINES.md, "Common steps"): the accelerometer's specific force rotated into
 // the navigation frame by the estimated orientations, gravity removed, integrated twice with
-// the trapezoid rule from rest at one sample. And the heading tie (METHOD section 4) that
+// the trapezoid rule from rest at one sample. And the heading tie (docs/PIPELINES.md) that
 // puts the head IMU in the shaft IMU's navigation frame.
 //
 // Why templates: the optimiser differentiates the trajectory (its static-phase and
@@ -30,7 +30,7 @@
 
 namespace puttkin::estimation {
 
-/// Gravity of the navigation frame, m/s^2, along -z (METHOD section 2: g_w = (0, 0, -9.81)).
+/// Gravity of the navigation frame, m/s^2, along -z: g_w = (0, 0, -9.81).
 inline constexpr double kNavigationGravity_m_s2 = 9.81;
 
 /// The navigation-frame motion of one sensor's origin, one row per sample.
@@ -75,7 +75,7 @@ Trajectory strapdownTrajectory(const ImuRecording& imu,
                                const Eigen::Vector3d& accBias_m_s2 = Eigen::Vector3d::Zero(),
                                std::size_t startSample = 0);
 
-/// The heading tie of METHOD section 4. Each filter starts with yaw 0 in its own
+/// The heading tie (docs/PIPELINES.md, "Common steps"). Each filter starts with yaw 0 in its own
 /// navigation frame, so the head's frame is turned about the vertical from the shaft's.
 /// Given the shaft's and the head's orientation at one instant of the first static window
 /// (each in its own navigation frame) and the model's R_12 = `headToShaft` (the rotation

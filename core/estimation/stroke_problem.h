@@ -39,9 +39,8 @@ struct FreeParameters {
   bool accBias = true;
 };
 
-/// The proposed pipeline's start for the accelerometer biases (METHOD section 11: "start it
-/// from a sensible point, for example a least-squares fit of the biases to the static
-/// windows"): with each IMU's gain and gyro bias fixed at `parameters`, Gauss-Newton steps on
+/// The proposed pipeline's start for the accelerometer biases (docs/PIPELINES.md, "Starts"):
+/// with each IMU's gain and gyro bias fixed at `parameters`, Gauss-Newton steps on
 /// b_a for the static windows' mean gravity-free acceleration and mean velocity (targets 0,
 /// each weighted by its tolerance in settings.staticPhases) plus the accelerometer-bias
 /// prior. Returns `parameters` with the fitted b_a, clipped into the bounds.

@@ -304,7 +304,7 @@ TEST(FusedSmoother, CancelReturnsPromptlyWithTheLastIterate) {
     std::chrono::steady_clock::time_point requested;
     RunControl control;
     control.cancel = &cancel;
-    control.progress = [&](const OptimiserProgress& progress) {
+    control.progress = [&](const RunProgress& progress) {
       EXPECT_TRUE(std::isfinite(progress.objective));
       if (cancel.cancelRequested()) ++reportsAfterCancel;
       if (progress.stage == stage && progress.evaluation == 2) {

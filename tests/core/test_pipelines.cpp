@@ -174,18 +174,21 @@ TEST(Pipelines, CancelReturnsPromptlyWithTheBestPoint) {
   const estimation::EstimationInput input =
       estimation::makeEstimationInput(bladePutter(), trial.imus);
   CancelToken cancel;
-  int reports = 0;
+  int reportsAfterCancel = 0;
+  std::vector<std::string> stages;
   RunControl control;
   control.cancel = &cancel;
-  control.progress = [&](const OptimiserProgress& progress) {
-    ++reports;
-    EXPECT_EQ(progress.stage, "proposed");
+  control.progress = [&](const RunProgress& progress) {
+    if (cancel.cancelRequested()) ++reportsAfterCancel;
+    if (stages.empty() || stages.back() != progress.stage) stages.push_back(progress.stage);
     EXPECT_TRUE(std::isfinite(progress.objective));
-    if (progress.evaluation == 5) cancel.requestCancel();
+    // Within the proposed pipeline's own solve (the orientation fit it starts from runs first).
+    if (progress.stage == "proposed" && progress.evaluation == 5) cancel.requestCancel();
   };
   const estimation::PipelineResult result = estimation::runPipeline("proposed", input, {}, control);
   EXPECT_EQ(result.status, estimation::PipelineStatus::Cancelled);
-  EXPECT_EQ(reports, 5);  // no evaluation after the request
+  EXPECT_EQ(reportsAfterCancel, 0);  // no evaluation after the request
+  EXPECT_EQ(stages, (std::vector<std::string>{"partial", "proposed"}));
   ASSERT_EQ(result.sensors.size(), 2u);
   EXPECT_EQ(result.sensors[0].trajectory.size(), trial.imus[0].time_s.size());
   EXPECT_NE(result.message.find("cancelled"), std::string::npos);

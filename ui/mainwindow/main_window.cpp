@@ -27,6 +27,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <filesystem>
 
@@ -401,14 +402,14 @@ void MainWindow::connectDocument() {
   connect(runner_, &AnalysisRunner::trialStarted, this,
           [this](int trial) { sessionPanel_->setRunning(trial, true); });
   connect(runner_, &AnalysisRunner::progress, this,
-          [this](int trial, const QString& stage, int evaluation, int maxEvaluations,
-                 double objective, double maxViolation) {
+          [this](int trial, const QString& stage, double fraction, int evaluation, double objective,
+                 double maxViolation) {
             // Determinate, over the whole run: a busy indicator would repaint (and, with the
             // OpenGL view in the window, recompose the window) at animation rate.
-            const int perTrial = std::max(maxEvaluations, 1);
+            constexpr int perTrial = 1000;
             progressBar_->setRange(0, static_cast<int>(runTotal_) * perTrial);
             progressBar_->setValue(static_cast<int>(runDone_) * perTrial +
-                                   std::min(evaluation, perTrial));
+                                   static_cast<int>(std::lround(fraction * perTrial)));
             const QString name = QString::fromStdString(
                 document_->session().trials.at(static_cast<std::size_t>(trial)).name);
             progressLabel_->setText(tr("%1 of %2: %3 %4, evaluation %5, objective %6, violation %7")

@@ -507,10 +507,10 @@ bool layOut(PageWriter& pages, const analysis::ReportDocument& document,
     for (const std::string& line : section.lines) pages.paragraph(line);
     pages.figures(section.figures);
     for (const analysis::ReportTable& table : section.tables) pages.table(table);
-    OptimiserProgress progress;
+    RunProgress progress;
     progress.stage = "report";
+    progress.fraction = static_cast<double>(s + 1) / static_cast<double>(document.sections.size());
     progress.evaluation = static_cast<int>(s + 1);
-    progress.maxEvaluations = static_cast<int>(document.sections.size());
     control.report(progress);
   }
   return true;

@@ -15,8 +15,8 @@
 namespace puttkin::ui {
 
 /// Writes `document` to `path` atomically (a cancelled or failed write leaves no file and an
-/// existing one unchanged). Progress: one OptimiserProgress per section painted (stage
-/// "report", evaluation = sections done, maxEvaluations = all). Returns the page count; 0
+/// existing one unchanged). Progress: one RunProgress per section painted (stage "report",
+/// evaluation = sections done, fraction = sections done / all). Returns the page count; 0
 /// when cancelled. Throws io::WriteError naming the file when it cannot be written.
 int writePdfReport(const analysis::ReportDocument& document, const QString& path,
                    const RunControl& control = {});

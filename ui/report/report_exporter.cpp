@@ -53,9 +53,10 @@ bool ReportExporter::start(ReportJob job) {
               job.session, job.sessionFile.toStdString(), job.model, trials));
       RunControl control;
       control.cancel = &shared->cancel;
-      control.progress = [&post](const OptimiserProgress& progress) {
-        post([done = progress.evaluation, total = progress.maxEvaluations](ReportExporter& e) {
-          emit e.progress(done, total);
+      const auto sections = static_cast<int>(document.sections.size());
+      control.progress = [&post, sections](const RunProgress& progress) {
+        post([done = progress.evaluation, sections](ReportExporter& e) {
+          emit e.progress(done, sections);
         });
       };
       pages = writePdfReport(document, job.pdfPath, control);

@@ -59,13 +59,13 @@ bool AnalysisRunner::start(AnalysisJob job) {
       auto lastReport = std::chrono::steady_clock::now() - kProgressInterval;
       RunControl control;
       control.cancel = &shared->cancel;
-      control.progress = [this, index, &lastReport](const OptimiserProgress& report) {
+      control.progress = [this, index, &lastReport](const RunProgress& report) {
         const auto now = std::chrono::steady_clock::now();
         if (now - lastReport < kProgressInterval) return;
         lastReport = now;
         const QString stage = QString::fromStdString(report.stage);
         QMetaObject::invokeMethod(this, [this, index, stage, report] {
-          emit progress(index, stage, report.evaluation, report.maxEvaluations, report.objective,
+          emit progress(index, stage, report.fraction, report.evaluation, report.objective,
                         report.maxViolation);
         });
       };

@@ -46,8 +46,10 @@ class AnalysisRunner : public QObject {
 
  signals:
   void trialStarted(int trial);
-  void progress(int trial, const QString& stage, int evaluation, int maxEvaluations,
-                double objective, double maxViolation);
+  /// `fraction` of the trial's run, in [0, 1], never decreasing within a trial;
+  /// `evaluation`, `objective` and `maxViolation` as in RunProgress.
+  void progress(int trial, const QString& stage, double fraction, int evaluation, double objective,
+                double maxViolation);
   void trialFinished(int trial, puttkin::ui::SharedTrialAnalysis result);
   void trialFailed(int trial, const QString& reason);
   void finished(bool cancelled);
