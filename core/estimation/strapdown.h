@@ -1,8 +1,8 @@
 #pragma once
-// Strapdown navigation (docs/PIPELINES.md, "Common steps"): the accelerometer's specific force rotated into
-// the navigation frame by the estimated orientations, gravity removed, integrated twice with
-// the trapezoid rule from rest at one sample. And the heading tie (docs/PIPELINES.md) that
-// puts the head IMU in the shaft IMU's navigation frame.
+// Strapdown navigation (docs/PIPELINES.md, "Common steps"): the accelerometer's specific force
+// rotated into the navigation frame by the estimated orientations, gravity removed, integrated
+// twice with the trapezoid rule from rest at one sample. And the heading tie (docs/PIPELINES.md)
+// that puts the head IMU in the shaft IMU's navigation frame.
 //
 // Why templates: the optimiser differentiates the trajectory (its static-phase and
 // head-height constraints) with respect to the accelerometer bias, and through the
