@@ -109,7 +109,10 @@ struct PipelineResult {
   double objective_deg2 = 0.0;                ///< J at the returned parameters
   std::vector<ConstraintReport> constraints;  ///< enabled constraint groups (proposed only)
   double maxViolation = 0.0;  ///< largest violation as a fraction of its band's width
-  int evaluations = 0;        ///< objective + gradient evaluations (fused: iterations)
+  /// Objective + gradient evaluations (proposed: the orientation fit's included; fused: its
+  /// own iterations).
+  int evaluations = 0;
+  /// From the checked input to this result, its upstream pipelines' time included, s.
   double runtime_s = 0.0;
   /// Fused only (empty for the others): every sensor after the first, model order.
   std::vector<MountCorrection> mountCorrections;

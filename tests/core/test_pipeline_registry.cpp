@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis/trial_analysis.h"
 #include "core/estimation/pipeline.h"
 #include "core/sim/stroke_simulator.h"
 #include "tests/core/pipeline_scoring.h"
@@ -223,6 +224,24 @@ TEST(PipelineRegistry, RealPipelinesStartFromTheirUpstreamsResultComputedOnce) {
   ASSERT_EQ(namesOf(fusedOnly), std::vector<std::string>{"fused"});
   EXPECT_EQ(fusedOnly[0].objective_deg2, fused.objective_deg2);
   EXPECT_EQ(fusedOnly[0].evaluations, fused.evaluations);
+}
+
+TEST(PipelineRegistry, AnalyzeTrialHoldsTheRequestedPipelinesWithOneProgressOverThemAll) {
+  const sim::SimulatedTrial trial = sim::simulateTrial(bladePutter(), {}, 4);
+  std::vector<RunProgress> reports;
+  RunControl control;
+  control.progress = [&reports](const RunProgress& progress) { reports.push_back(progress); };
+  const analysis::TrialAnalysis analysis = analysis::analyzeTrial(
+      "trial", bladePutter(), trial.imus, nullptr, {}, {"fused", "standard"}, control);
+  EXPECT_EQ(namesOf(analysis.pipelines), (std::vector<std::string>{"fused", "standard"}));
+  ASSERT_FALSE(reports.empty());
+  EXPECT_EQ(reports.front().stage, "partial");
+  EXPECT_EQ(reports.front().fraction, 0.0);
+  EXPECT_EQ(reports.back().stage, "standard");
+  EXPECT_EQ(reports.back().fraction, 1.0);
+  for (std::size_t i = 1; i < reports.size(); ++i) {
+    EXPECT_GE(reports[i].fraction, reports[i - 1].fraction) << i;
+  }
 }
 
 }  // namespace
