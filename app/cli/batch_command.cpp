@@ -23,9 +23,8 @@ namespace {
 /// pooled. Throws std::runtime_error when no trial's fused solve converged.
 void writeSessionCorrectedModel(const std::string& file, const model::PutterModel& model,
                                 const SessionRun& run) {
-  std::vector<const analysis::TrialAnalysis*> trials;
-  for (const analysis::TrialAnalysis& trial : run.analysed) trials.push_back(&trial);
-  const analysis::SessionMountCorrection pooled = analysis::sessionMountCorrection(trials);
+  const analysis::SessionMountCorrection pooled =
+      analysis::sessionMountCorrection(analysedTrials(run));
   if (pooled.trials.empty()) {
     throw std::runtime_error("--corrected-model: no trial's fused solve converged");
   }
@@ -49,7 +48,9 @@ void writeSessionCorrectedModel(const std::string& file, const model::PutterMode
 int runBatch(const Arguments& arguments) {
   OptionParser parser("batch", "SESSION --out DIR [options]");
   const auto* out =
-      parser.text("--out", "DIR", "folder for one sub-folder per trial and the tables (required)");
+      parser.text("--out", "DIR",
+                  "folder for one sub-folder per trial, the tables and the stroke metrics "
+                  "(required)");
   const auto* jobs = parser.number("--jobs", "N", "trials analysed at once (default: all cores)");
   const AnalysisOptions options = declareAnalysisOptions(parser);
   const auto* correctedModel = parser.text(
@@ -74,9 +75,8 @@ int runBatch(const Arguments& arguments) {
       throw std::invalid_argument("--corrected-model needs the fused pipeline's estimates");
     }
     const std::filesystem::path outFolder(**out);
-    const SessionRun run =
-        analyseSession("batch", session, resolved, *jobs ? **jobs : 0.0, outFolder);
-    io::writeSessionTables(outFolder, run.analysed);
+    const SessionRun run = analyseSession("batch", session, resolved, *jobs ? **jobs : 0.0);
+    io::writeSessionOutputs(outFolder, analysedTrials(run));
     if (*correctedModel) writeSessionCorrectedModel(**correctedModel, resolved.model.model, run);
     std::cout << run.analysed.size() << " of " << session.trials.size() << " trials analysed on "
               << run.threads << " threads in " << std::fixed << std::setprecision(2) << run.wall_s

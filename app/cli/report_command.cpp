@@ -41,17 +41,12 @@ int runReport(const Arguments& arguments) {
         options, session.resolve(session.modelFile), analysis::staticCaptureOf(session),
         analysis::settingsFileOf(session));
     for (const std::string& note : resolved.model.notes) std::cout << "note: " << note << '\n';
-    const std::filesystem::path csvFolder = *csv ? std::filesystem::path(**csv) : "";
-    const SessionRun run =
-        analyseSession("report", session, resolved, *jobs ? **jobs : 0.0, csvFolder);
-    std::vector<const analysis::TrialAnalysis*> trials;
-    for (const analysis::TrialAnalysis& trial : run.analysed) trials.push_back(&trial);
-    const analysis::ReportInput input =
-        analysis::sessionReportInput(session, sessionFile, resolved.model.model, trials);
+    const SessionRun run = analyseSession("report", session, resolved, *jobs ? **jobs : 0.0);
+    const analysis::ReportInput input = analysis::sessionReportInput(
+        session, sessionFile, resolved.model.model, analysedTrials(run));
     if (*csv) {
-      io::writeSessionTables(csvFolder, run.analysed);
-      io::writeMetricTables(csvFolder, input.metrics);
-      std::cout << "tables in " << csvFolder.string() << '\n';
+      io::writeSessionOutputs(**csv, input.trials, input.metrics);
+      std::cout << "tables in " << **csv << '\n';
     }
     if (*pdf) {
       // Fonts need a QGuiApplication; without a display it runs on the offscreen platform.

@@ -9,13 +9,11 @@
 #include <thread>
 
 #include "core/analysis/session_analysis.h"
-#include "core/io/analysis_writer.h"
 
 namespace puttkin::cli {
 
 SessionRun analyseSession(const std::string& command, const io::Session& session,
-                          const ResolvedAnalysisOptions& options, double jobs,
-                          const std::filesystem::path& outFolder) {
+                          const ResolvedAnalysisOptions& options, double jobs) {
   const auto started = std::chrono::steady_clock::now();
   const std::size_t trialCount = session.trials.size();
   std::vector<std::optional<analysis::TrialAnalysis>> results(trialCount);
@@ -28,7 +26,6 @@ SessionRun analyseSession(const std::string& command, const io::Session& session
         analysis::TrialAnalysis result =
             analysis::analyzeSessionTrial(session, t, options.model.model, options.settings,
                                           options.pipelines, options.readOptions);
-        if (!outFolder.empty()) io::writeTrialOutputs(outFolder / trial.name, result);
         const std::lock_guard<std::mutex> lock(printing);
         printTrialLine(std::cout, result);
         results[t] = std::move(result);
@@ -52,6 +49,12 @@ SessionRun analyseSession(const std::string& command, const io::Session& session
   run.failed = trialCount - run.analysed.size();
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return run;
+}
+
+std::vector<const analysis::TrialAnalysis*> analysedTrials(const SessionRun& run) {
+  std::vector<const analysis::TrialAnalysis*> trials;
+  for (const analysis::TrialAnalysis& trial : run.analysed) trials.push_back(&trial);
+  return trials;
 }
 
 }  // namespace puttkin::cli

@@ -3,7 +3,6 @@
 // one line per trial on stdout as it finishes, failures on stderr with the trial's name.
 
 #include <cstddef>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -21,11 +20,11 @@ struct SessionRun {
 };
 
 /// Analyses every trial of `session` on `jobs` threads (0: all cores; never more than there
-/// are trials). With `outFolder` not empty, each trial's files (summary.json, trajectory
-/// CSVs) are written to outFolder/<trial> as soon as it is done. `command` names the
-/// caller in error lines.
+/// are trials). `command` names the caller in error lines.
 SessionRun analyseSession(const std::string& command, const io::Session& session,
-                          const ResolvedAnalysisOptions& options, double jobs,
-                          const std::filesystem::path& outFolder);
+                          const ResolvedAnalysisOptions& options, double jobs);
+
+/// The analysed trials of `run`, in session order (for io::writeSessionOutputs and the report).
+std::vector<const analysis::TrialAnalysis*> analysedTrials(const SessionRun& run);
 
 }  // namespace puttkin::cli

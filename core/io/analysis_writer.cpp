@@ -1,6 +1,9 @@
 #include "core/io/analysis_writer.h"
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
+#include <stdexcept>
 #include <system_error>
 
 #include "core/analysis/session_table.h"
@@ -70,6 +73,9 @@ const Trajectory& outputTrajectory(const analysis::TrialAnalysis& analysis, std:
   return analysis.pipelines.at(pipeline).sensors.at(sensor).trajectory;
 }
 
+namespace {
+
+/// The summary document of `analysis` (docs/ANALYSIS_OUTPUT.md).
 nlohmann::ordered_json summaryJson(const analysis::TrialAnalysis& analysis) {
   const estimation::EstimationInput& input = analysis.input;
   const estimation::PhaseSegmentation& phases = input.phases;
@@ -155,7 +161,6 @@ nlohmann::ordered_json summaryJson(const analysis::TrialAnalysis& analysis) {
   return summary;
 }
 
-namespace {
 /// Creates `folder` and its parents; throws WriteError naming it.
 void createFolder(const std::filesystem::path& folder) {
   std::error_code error;
@@ -179,18 +184,32 @@ void writeTrialOutputs(const std::filesystem::path& folder,
   writeFileAtomically(folder / "summary.json", summaryJson(analysis).dump(2) + "\n");
 }
 
-void writeMetricTables(const std::filesystem::path& folder,
-                       const std::vector<analysis::TrialMetrics>& metrics) {
+void writeSessionOutputs(const std::filesystem::path& folder,
+                         const std::vector<const analysis::TrialAnalysis*>& trials,
+                         const std::vector<analysis::TrialMetrics>& metrics) {
+  if (metrics.size() != trials.size()) {
+    throw std::invalid_argument("session outputs: metrics for " + std::to_string(metrics.size()) +
+                                " trials, " + std::to_string(trials.size()) + " trials");
+  }
   createFolder(folder);
+  for (const analysis::TrialAnalysis* trial : trials) {
+    writeTrialOutputs(folder / trial->trialName, *trial);
+  }
+  writeFileAtomically(folder / "table.csv", formatCsv(analysis::rmseTable(trials)));
+  writeFileAtomically(folder / "runtimes.csv", formatCsv(analysis::runtimeTable(trials)));
   writeFileAtomically(folder / "metrics.csv", formatCsv(analysis::metricsTable(metrics)));
   writeFileAtomically(folder / "consistency.csv", formatCsv(analysis::consistencyTable(metrics)));
 }
 
-void writeSessionTables(const std::filesystem::path& folder,
-                        const std::vector<analysis::TrialAnalysis>& trials) {
-  createFolder(folder);
-  writeFileAtomically(folder / "table.csv", formatCsv(analysis::rmseTable(trials)));
-  writeFileAtomically(folder / "runtimes.csv", formatCsv(analysis::runtimeTable(trials)));
+void writeSessionOutputs(const std::filesystem::path& folder,
+                         const std::vector<const analysis::TrialAnalysis*>& trials,
+                         const analysis::StrokeMetricsSettings& metricSettings) {
+  std::vector<analysis::TrialMetrics> metrics;
+  metrics.reserve(trials.size());
+  for (const analysis::TrialAnalysis* trial : trials) {
+    metrics.push_back(analysis::computeTrialMetrics(*trial, metricSettings));
+  }
+  writeSessionOutputs(folder, trials, metrics);
 }
 
 }  // namespace puttkin::io
