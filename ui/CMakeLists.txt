@@ -3,6 +3,8 @@ set(CMAKE_AUTOMOC ON)
 add_library(puttkin_ui STATIC
   mainwindow/main_window.cpp
   mainwindow/main_window.h
+  mainwindow/trial_display.cpp
+  mainwindow/trial_display.h
   model/calibration_worker.cpp
   model/calibration_worker.h
   model/model_panel.cpp
@@ -14,6 +16,8 @@ add_library(puttkin_ui STATIC
   plots/trial_plots.cpp
   plots/trial_plots.h
   report/pdf_report.cpp
+  report/export_controller.cpp
+  report/export_controller.h
   report/pdf_report.h
   report/report_exporter.cpp
   report/report_exporter.h
@@ -21,10 +25,16 @@ add_library(puttkin_ui STATIC
   run/analysis_runner.h
   run/background_thread.cpp
   run/background_thread.h
+  run/run_controller.cpp
+  run/run_controller.h
+  run/status_progress.cpp
+  run/status_progress.h
   session/import_dialog.cpp
   session/import_dialog.h
   session/session_document.cpp
   session/session_document.h
+  session/session_files.cpp
+  session/session_files.h
   session/session_panel.cpp
   session/session_panel.h
   settings/settings_fields.cpp

@@ -2,7 +2,6 @@
 
 #include <QAction>
 #include <QActionGroup>
-#include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDateTime>
@@ -16,7 +15,6 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPlainTextEdit>
-#include <QProgressBar>
 #include <QScopedValueRollback>
 #include <QSettings>
 #include <QStatusBar>
@@ -26,76 +24,48 @@
 #include <QUrl>
 #include <QVBoxLayout>
 
-#include <algorithm>
-#include <cmath>
 #include <exception>
 #include <filesystem>
 
 #include "core/analysis/session_analysis.h"
-#include "core/analysis/trial_files.h"
 #include "core/common/resources.h"
 #include "core/estimation/fused_smoother.h"
 #include "core/estimation/pipeline.h"
-#include "core/io/analysis_writer.h"
 #include "core/io/file_format.h"
 #include "core/model/putter_model_json.h"
+#include "ui/mainwindow/trial_display.h"
 #include "ui/model/model_panel.h"
-#include "ui/plots/chart_view.h"
 #include "ui/plots/session_plots.h"
 #include "ui/plots/trial_plots.h"
-#include "ui/report/report_exporter.h"
-#include "ui/run/analysis_runner.h"
+#include "ui/report/export_controller.h"
+#include "ui/run/run_controller.h"
+#include "ui/run/status_progress.h"
 #include "ui/session/import_dialog.h"
+#include "ui/session/session_files.h"
 #include "ui/session/session_panel.h"
 #include "ui/settings/settings_panel.h"
 #include "ui/view3d/playback_bar.h"
 #include "ui/view3d/putter_view.h"
 
 namespace puttkin::ui {
-namespace {
-
-constexpr int kMaxRecentSessions = 8;
-const QString kRecentKey = QStringLiteral("recentSessions");
-
-/// An edit of the session (files imported, model replaced): undo restores the snapshot
-/// before, redo the one after.
-class SessionEditCommand : public QUndoCommand {
- public:
-  SessionEditCommand(SessionDocument* document, const QString& text, SessionSnapshot before)
-      : QUndoCommand(text),
-        document_(document),
-        before_(std::move(before)),
-        after_(document->snapshot()) {}
-  void undo() override { document_->restore(before_); }
-  void redo() override {
-    if (firstRedo_) {  // the edit is already applied when the command is pushed
-      firstRedo_ = false;
-      return;
-    }
-    document_->restore(after_);
-  }
-
- private:
-  SessionDocument* document_;
-  SessionSnapshot before_;
-  SessionSnapshot after_;
-  bool firstRedo_ = true;
-};
-
-}  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setObjectName(QStringLiteral("mainWindow"));
   document_ = new SessionDocument(this);
   undoStack_ = new QUndoStack(this);
-  runner_ = new AnalysisRunner(this);
-  reportExporter_ = new ReportExporter(this);
+  sessionFiles_ = new SessionFiles(document_, undoStack_, this);
+  statusProgress_ = new StatusProgress(statusBar());
+  runController_ = new RunController(document_, statusProgress_, this);
+  exportController_ = new ExportController(document_, statusProgress_, this);
   setAcceptDrops(true);
   setDockNestingEnabled(true);
   createPanels();
+  trialDisplay_ = new TrialDisplay(trialPlots_, putterView_, playbackBar_, this);
   createActions();
   createMenusAndToolbar();
   connectDocument();
+  connectPanels();
+  connectControllers();
   defaultState_ = saveState();
   restoreLayout();
   resize(1500, 950);
@@ -109,6 +79,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 }
 
 MainWindow::~MainWindow() = default;
+
+AnalysisRunner* MainWindow::runner() const {
+  return runController_->runner();
+}
 
 void MainWindow::createPanels() {
   auto* centre = new QWidget(this);
@@ -152,18 +126,6 @@ void MainWindow::createPanels() {
   logView_->setReadOnly(true);
   logView_->setMaximumBlockCount(5000);
   addDock(tr("Log"), QStringLiteral("logDock"), logView_, Qt::BottomDockWidgetArea);
-
-  progressLabel_ = new QLabel(this);
-  // A fixed size (width and height): a label whose size may change asks its layout to redo
-  // the status bar, and the window with its docked charts, on every progress report (about
-  // 30 ms on the GUI thread each time).
-  progressLabel_->setFixedSize(600, progressLabel_->sizeHint().height());
-  progressLabel_->setTextFormat(Qt::PlainText);
-  progressBar_ = new QProgressBar(this);
-  progressBar_->setMaximumWidth(260);
-  progressBar_->setVisible(false);
-  statusBar()->addPermanentWidget(progressLabel_);
-  statusBar()->addPermanentWidget(progressBar_);
 }
 
 void MainWindow::createActions() {
@@ -178,78 +140,11 @@ void MainWindow::createActions() {
 
 void MainWindow::createMenusAndToolbar() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  QAction* newAction = file->addAction(tr("&New session"), this, &MainWindow::newSession);
-  newAction->setShortcut(QKeySequence::New);
-  QAction* openAction = file->addAction(tr("&Open session…"), this, [this] {
-    if (!maybeSave()) return;
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open session"), sessionFolderHint_,
-                                                      tr("Puttkin sessions (*.json)"));
-    if (!path.isEmpty()) openSession(path);
-  });
-  openAction->setShortcut(QKeySequence::Open);
-  QAction* sampleAction = file->addAction(tr("Open the &sample session"), this, [this] {
-    if (maybeSave()) openSampleSession();
-  });
-  sampleAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
-  recentMenu_ = file->addMenu(tr("Open &recent"));
-  rebuildRecentMenu();
+  QAction* open = addSessionActions(file);
   file->addSeparator();
-  saveAction_ = file->addAction(tr("&Save session"), this, &MainWindow::saveSession);
-  saveAction_->setShortcut(QKeySequence::Save);
-  QAction* saveAsAction = file->addAction(tr("Save session &as…"), this, [this] {
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Save session as"), sessionFolderHint_, tr("Puttkin sessions (*.json)"));
-    if (!path.isEmpty()) saveSessionAs(path);
-  });
-  saveAsAction->setShortcut(QKeySequence::SaveAs);
+  addImportActions(file);
   file->addSeparator();
-  QAction* importAction = file->addAction(tr("&Import recording (IMU or markers)…"), this, [this] {
-    const QStringList paths =
-        QFileDialog::getOpenFileNames(this, tr("Import recordings"), sessionFolderHint_,
-                                      tr("Recordings (*.txt *.csv *.c3d *.tsv);;All files (*)"));
-    for (const QString& path : paths) importRecording(path);
-  });
-  importAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
-  file->addAction(tr("Import static &capture…"), this, [this] {
-    const QString path =
-        QFileDialog::getOpenFileName(this, tr("Import static capture"), sessionFolderHint_,
-                                     tr("Marker recordings (*.csv *.c3d)"));
-    if (!path.isEmpty()) importStaticCapture(path);
-  });
-  file->addAction(tr("Import putter &model…"), this, [this] {
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Import putter model"), sessionFolderHint_, tr("Putter models (*.json)"));
-    if (!path.isEmpty()) importPutterModel(path);
-  });
-  file->addSeparator();
-  exportAction_ = file->addAction(tr("&Export results…"), this, [this] {
-    const QString folder =
-        QFileDialog::getExistingDirectory(this, tr("Export results to"), sessionFolderHint_);
-    if (!folder.isEmpty()) exportResults(folder);
-  });
-  exportAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
-  exportReportAction_ = file->addAction(tr("Export &report (PDF)…"), this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export report"), sessionFolderHint_,
-                                                      tr("PDF documents (*.pdf)"));
-    if (!path.isEmpty())
-      exportReport(path.endsWith(QLatin1String(".pdf"), Qt::CaseInsensitive)
-                       ? path
-                       : path + QStringLiteral(".pdf"));
-  });
-  exportReportAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
-  file->addAction(tr("Export 3D view as &PNG…"), this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export 3D view"),
-                                                      sessionFolderHint_, tr("PNG images (*.png)"));
-    if (!path.isEmpty()) export3dView(path);
-  });
-  file->addAction(tr("Export current p&lot…"), this, [this] {
-    const QString path =
-        QFileDialog::getSaveFileName(this, tr("Export plot"), sessionFolderHint_,
-                                     tr("PNG images (*.png);;SVG drawings (*.svg)"));
-    if (path.isEmpty()) return;
-    if (!trialPlots_->exportCurrentChart(path))
-      showError(tr("Export plot"), tr("Could not write %1").arg(path));
-  });
+  addExportActions(file);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
@@ -265,6 +160,97 @@ void MainWindow::createMenusAndToolbar() {
   edit->addAction(tr("Reset &phase boundaries of the trial"), this,
                   &MainWindow::resetPhaseBoundaries);
 
+  createRunMenu();
+  createViewMenu();
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About Puttkin"), this, [this] {
+    QMessageBox::about(this, tr("About Puttkin"),
+                       tr("Puttkin %1\nPutting-stroke analysis from inertial sensors.")
+                           .arg(QStringLiteral(PUTTKIN_VERSION)));
+  });
+  createToolbar(open, undo, redo);
+}
+
+QAction* MainWindow::addSessionActions(QMenu* file) {
+  QAction* newAction = file->addAction(tr("&New session"), this, &MainWindow::newSession);
+  newAction->setShortcut(QKeySequence::New);
+  QAction* openAction = file->addAction(tr("&Open session…"), this, [this] {
+    if (!sessionFiles_->maybeSave()) return;
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open session"), sessionFiles_->folderHint(), tr("Puttkin sessions (*.json)"));
+    if (!path.isEmpty()) openSession(path);
+  });
+  openAction->setShortcut(QKeySequence::Open);
+  QAction* sampleAction = file->addAction(tr("Open the &sample session"), this, [this] {
+    if (sessionFiles_->maybeSave()) openSampleSession();
+  });
+  sampleAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+  sessionFiles_->setRecentMenu(file->addMenu(tr("Open &recent")));
+  file->addSeparator();
+  saveAction_ = file->addAction(tr("&Save session"), this, &MainWindow::saveSession);
+  saveAction_->setShortcut(QKeySequence::Save);
+  QAction* saveAsAction = file->addAction(tr("Save session &as…"), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Save session as"), sessionFiles_->folderHint(), tr("Puttkin sessions (*.json)"));
+    if (!path.isEmpty()) saveSessionAs(path);
+  });
+  saveAsAction->setShortcut(QKeySequence::SaveAs);
+  return openAction;
+}
+
+void MainWindow::addImportActions(QMenu* file) {
+  QAction* importAction = file->addAction(tr("&Import recording (IMU or markers)…"), this, [this] {
+    const QStringList paths =
+        QFileDialog::getOpenFileNames(this, tr("Import recordings"), sessionFiles_->folderHint(),
+                                      tr("Recordings (*.txt *.csv *.c3d *.tsv);;All files (*)"));
+    for (const QString& path : paths) importRecording(path);
+  });
+  importAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
+  file->addAction(tr("Import static &capture…"), this, [this] {
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Import static capture"), sessionFiles_->folderHint(),
+                                     tr("Marker recordings (*.csv *.c3d)"));
+    if (!path.isEmpty()) importStaticCapture(path);
+  });
+  file->addAction(tr("Import putter &model…"), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Import putter model"), sessionFiles_->folderHint(), tr("Putter models (*.json)"));
+    if (!path.isEmpty()) importPutterModel(path);
+  });
+}
+
+void MainWindow::addExportActions(QMenu* file) {
+  exportAction_ = file->addAction(tr("&Export results…"), this, [this] {
+    const QString folder = QFileDialog::getExistingDirectory(this, tr("Export results to"),
+                                                             sessionFiles_->folderHint());
+    if (!folder.isEmpty()) exportResults(folder);
+  });
+  exportAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+  exportReportAction_ = file->addAction(tr("Export &report (PDF)…"), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export report"), sessionFiles_->folderHint(), tr("PDF documents (*.pdf)"));
+    if (!path.isEmpty())
+      exportReport(path.endsWith(QLatin1String(".pdf"), Qt::CaseInsensitive)
+                       ? path
+                       : path + QStringLiteral(".pdf"));
+  });
+  exportReportAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
+  file->addAction(tr("Export 3D view as &PNG…"), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export 3D view"), sessionFiles_->folderHint(), tr("PNG images (*.png)"));
+    if (!path.isEmpty()) export3dView(path);
+  });
+  file->addAction(tr("Export current p&lot…"), this, [this] {
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export plot"), sessionFiles_->folderHint(),
+                                     tr("PNG images (*.png);;SVG drawings (*.svg)"));
+    if (path.isEmpty()) return;
+    if (!trialPlots_->exportCurrentChart(path))
+      showError(tr("Export plot"), tr("Could not write %1").arg(path));
+  });
+}
+
+void MainWindow::createRunMenu() {
   QMenu* run = menuBar()->addMenu(tr("&Run"));
   runTrialAction_ = run->addAction(tr("Run selected &trial"), this, &MainWindow::runSelectedTrial);
   runTrialAction_->setShortcut(QKeySequence(Qt::Key_F5));
@@ -280,7 +266,9 @@ void MainWindow::createMenusAndToolbar() {
   run->addSeparator();
   QMenu* pipelines = run->addMenu(tr("&Pipelines"));
   pipelines->addActions(pipelineActions_->actions());
+}
 
+void MainWindow::createViewMenu() {
   viewMenu_ = menuBar()->addMenu(tr("&View"));
   QAction* reset = viewMenu_->addAction(tr("&Reset 3D view"), putterView_, &PutterView::resetView);
   reset->setShortcut(QKeySequence(Qt::Key_R));
@@ -299,17 +287,12 @@ void MainWindow::createMenusAndToolbar() {
   viewMenu_->addSeparator();
   viewMenu_->addAction(tr("Restore default &layout"), this,
                        [this] { restoreState(defaultState_); });
+}
 
-  QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(tr("&About Puttkin"), this, [this] {
-    QMessageBox::about(this, tr("About Puttkin"),
-                       tr("Puttkin %1\nPutting-stroke analysis from inertial sensors.")
-                           .arg(QStringLiteral(PUTTKIN_VERSION)));
-  });
-
+void MainWindow::createToolbar(QAction* open, QAction* undo, QAction* redo) {
   QToolBar* toolbar = addToolBar(tr("Main"));
   toolbar->setObjectName(QStringLiteral("mainToolbar"));
-  toolbar->addAction(openAction);
+  toolbar->addAction(open);
   toolbar->addAction(saveAction_);
   toolbar->addSeparator();
   toolbar->addAction(undo);
@@ -334,30 +317,7 @@ void MainWindow::createMenusAndToolbar() {
 }
 
 void MainWindow::connectDocument() {
-  connect(document_, &SessionDocument::sessionReplaced, this, [this] {
-    undoStack_->clear();
-    {
-      // The panels echo what they are given as changes; the document has them already.
-      const QScopedValueRollback<bool> syncing(syncingPanels_, true);
-      settingsPanel_->setSettings(document_->settings());
-      modelPanel_->setModel(document_->model());
-    }
-    trialPlots_->setSettings(document_->settings());
-    const io::Session& session = document_->session();
-    modelPanel_->setStaticCapture(
-        session.staticCaptureFile.empty()
-            ? QString()
-            : QString::fromStdString(session.resolve(session.staticCaptureFile).string()));
-    putterView_->setModel(document_->model());
-    for (const QString& note : document_->modelNotes()) log(note);
-    shownTrial_ = -1;
-    drawnTrial_ = -1;
-    drawnAnalysis_.reset();
-    showTrial(sessionPanel_->currentTrial());
-    refreshSessionPlots();
-    updateTitle();
-    updateActions();
-  });
+  connect(document_, &SessionDocument::sessionReplaced, this, &MainWindow::onSessionReplaced);
   connect(document_, &SessionDocument::structureChanged, this, [this] {
     showTrial(shownTrial_);  // an undo may have moved its phase boundaries
     updateTitle();
@@ -368,6 +328,33 @@ void MainWindow::connectDocument() {
   connect(document_, &SessionDocument::trialChanged, this, [this](int trial) {
     if (trial == shownTrial_) showTrial(trial);
   });
+}
+
+void MainWindow::onSessionReplaced() {
+  undoStack_->clear();
+  {
+    // The panels echo what they are given as changes; the document has them already.
+    const QScopedValueRollback<bool> syncing(syncingPanels_, true);
+    settingsPanel_->setSettings(document_->settings());
+    modelPanel_->setModel(document_->model());
+  }
+  trialPlots_->setSettings(document_->settings());
+  const io::Session& session = document_->session();
+  modelPanel_->setStaticCapture(
+      session.staticCaptureFile.empty()
+          ? QString()
+          : QString::fromStdString(session.resolve(session.staticCaptureFile).string()));
+  putterView_->setModel(document_->model());
+  for (const QString& note : document_->modelNotes()) log(note);
+  shownTrial_ = -1;
+  trialDisplay_->forgetDrawn();
+  showTrial(sessionPanel_->currentTrial());
+  refreshSessionPlots();
+  updateTitle();
+  updateActions();
+}
+
+void MainWindow::connectPanels() {
   connect(settingsPanel_, &SettingsPanel::settingsChanged, this,
           [this](const io::AnalysisSettings& settings) {
             if (syncingPanels_) return;
@@ -378,7 +365,7 @@ void MainWindow::connectDocument() {
     if (syncingPanels_) return;
     document_->setModel(model);
     putterView_->setModel(model);
-    drawnTrial_ = -1;  // the putter is posed anew along the same results
+    trialDisplay_->forgetDrawn();  // the putter is posed anew along the same results
     showTrial(shownTrial_);
   });
   connect(modelPanel_, &ModelPanel::markerResidualsChanged, putterView_,
@@ -386,178 +373,73 @@ void MainWindow::connectDocument() {
   connect(modelPanel_, &ModelPanel::message, this, &MainWindow::log);
   connect(sessionPanel_, &SessionPanel::currentTrialChanged, this, &MainWindow::onTrialSelected);
 
-  connect(playbackBar_, &PlaybackBar::timeChanged, this, [this](double time_s) {
-    putterView_->setTime(time_s);
-    trialPlots_->setCursorTime(time_s);
-  });
   connect(trialPlots_, &TrialPlots::phaseBoundaryMoved, this,
           [this](estimation::PhaseBoundary boundary, double time_s) {
             setPhaseBoundary(shownTrial_, boundary, time_s);
           });
-  connect(trialPlots_, &TrialPlots::cursorMoved, this, [this](double time_s) {
-    playbackBar_->setTime(time_s);
-    putterView_->setTime(time_s);
-  });
+}
 
-  connect(runner_, &AnalysisRunner::trialStarted, this,
-          [this](int trial) { sessionPanel_->setRunning(trial, true); });
-  connect(runner_, &AnalysisRunner::progress, this,
-          [this](int trial, const QString& stage, double fraction, int evaluation, double objective,
-                 double maxViolation) {
-            // Determinate, over the whole run: a busy indicator would repaint (and, with the
-            // OpenGL view in the window, recompose the window) at animation rate.
-            constexpr int perTrial = 1000;
-            progressBar_->setRange(0, static_cast<int>(runTotal_) * perTrial);
-            progressBar_->setValue(static_cast<int>(runDone_) * perTrial +
-                                   static_cast<int>(std::lround(fraction * perTrial)));
-            const QString name = QString::fromStdString(
-                document_->session().trials.at(static_cast<std::size_t>(trial)).name);
-            progressLabel_->setText(tr("%1 of %2: %3 %4, evaluation %5, objective %6, violation %7")
-                                        .arg(runDone_ + 1)
-                                        .arg(runTotal_)
-                                        .arg(name, stage)
-                                        .arg(evaluation)
-                                        .arg(objective, 0, 'g', 4)
-                                        .arg(maxViolation, 0, 'g', 3));
-          });
-  connect(runner_, &AnalysisRunner::trialFinished, this,
-          [this](int trial, SharedTrialAnalysis result) {
-            ++runDone_;
-            sessionPanel_->setRunning(trial, false);
-            for (const estimation::PipelineResult& pipeline : result->pipelines) {
-              log(tr("%1: %2 %3 in %4 s (%5 evaluations)%6")
-                      .arg(QString::fromStdString(result->trialName),
-                           QString::fromStdString(pipeline.pipeline),
-                           QString::fromUtf8(estimation::toString(pipeline.status)))
-                      .arg(pipeline.runtime_s, 0, 'f', 3)
-                      .arg(pipeline.evaluations)
-                      .arg(pipeline.message.empty()
-                               ? QString()
-                               : QStringLiteral(": ") + QString::fromStdString(pipeline.message)));
-            }
-            for (const std::string& note : result->notes) log(QString::fromStdString(note));
-            document_->setTrialResult(static_cast<std::size_t>(trial), std::move(result));
-          });
-  connect(runner_, &AnalysisRunner::trialFailed, this, [this](int trial, const QString& reason) {
-    ++runDone_;
-    sessionPanel_->setRunning(trial, false);
-    document_->setTrialError(static_cast<std::size_t>(trial), reason);
-    log(tr("%1 failed: %2")
-            .arg(QString::fromStdString(
-                     document_->session().trials.at(static_cast<std::size_t>(trial)).name),
-                 reason));
+void MainWindow::connectControllers() {
+  connect(sessionFiles_, &SessionFiles::replacing, this, [this] {
+    if (isRunning()) cancelRun();
   });
-  // Only the bar moves while the report is written: a new label text relays the status bar
-  // out, and with it the docked charts (about 30 ms a time).
-  connect(reportExporter_, &ReportExporter::progress, this, [this](int done, int total) {
-    if (progressBar_->maximum() != total) progressBar_->setRange(0, total);
-    progressBar_->setValue(done);
+  connect(sessionFiles_, &SessionFiles::message, this, &MainWindow::log);
+  connect(sessionFiles_, &SessionFiles::problem, this, &MainWindow::showError);
+  connect(sessionFiles_, &SessionFiles::notice, statusBar(), &QStatusBar::showMessage);
+  connect(runController_, &RunController::trialRunning, sessionPanel_, &SessionPanel::setRunning);
+  connect(runController_, &RunController::message, this, &MainWindow::log);
+  connect(runController_, &RunController::problem, this, &MainWindow::showError);
+  connect(runController_, &RunController::finished, this, [this](bool cancelled) {
+    refreshSessionPlots();
+    updateActions();
+    if (trialDisplay_->redrawPending()) showTrial(shownTrial_);
+    emit runFinished(cancelled);
   });
-  connect(reportExporter_, &ReportExporter::finished, this,
+  connect(exportController_, &ExportController::message, this, &MainWindow::log);
+  connect(exportController_, &ExportController::problem, this, &MainWindow::showError);
+  connect(exportController_, &ExportController::reportFinished, this,
           [this](int pages, const QString& error) {
-            if (!isRunning()) progressBar_->setVisible(false);
-            if (!error.isEmpty()) {
-              progressLabel_->setText(tr("Report failed"));
-              showError(tr("Export report"), error);
-            } else if (pages == 0) {
-              progressLabel_->setText(tr("Report cancelled"));
-              log(tr("Report export cancelled; no file written"));
-            } else {
-              progressLabel_->setText(tr("Report written"));
-              log(tr("Report written: %1 (%2 pages)").arg(reportPath_).arg(pages));
-              statusBar()->showMessage(tr("Report written (%1 pages)").arg(pages), 5000);
-            }
             updateActions();
             emit reportFinished(pages, error);
           });
-  connect(runner_, &AnalysisRunner::finished, this, [this](bool cancelled) {
-    progressBar_->setVisible(false);
-    progressLabel_->setText(cancelled ? tr("Cancelled") : tr("Done"));
-    statusBar()->showMessage(cancelled ? tr("Run cancelled") : tr("Run finished"), 5000);
-    log(cancelled ? tr("Run cancelled after %1 of %2 trials").arg(runDone_).arg(runTotal_)
-                  : tr("Run finished: %1 trials").arg(runDone_));
-    refreshSessionPlots();
-    updateActions();
-    if (redrawPending_) showTrial(shownTrial_);
-    emit runFinished(cancelled);
-  });
 }
 
 void MainWindow::restoreLayout() {
   QSettings settings;
   restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
   restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
-  sessionFolderHint_ = settings.value(QStringLiteral("lastFolder")).toString();
 }
 
 void MainWindow::saveLayout() {
   QSettings settings;
   settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
   settings.setValue(QStringLiteral("window/state"), saveState());
-  settings.setValue(QStringLiteral("lastFolder"), sessionFolderHint_);
+  sessionFiles_->saveFolderHint();
 }
 
 bool MainWindow::openSession(const QString& path) {
-  if (isRunning()) cancelRun();
-  QApplication::setOverrideCursor(Qt::WaitCursor);
-  try {
-    document_->open(path);
-  } catch (const std::exception& error) {
-    QApplication::restoreOverrideCursor();
-    showError(tr("Open session"), QString::fromLocal8Bit(error.what()));
-    return false;
-  }
-  QApplication::restoreOverrideCursor();
-  sessionFolderHint_ = QFileInfo(path).absolutePath();
-  addRecentSession(QFileInfo(path).absoluteFilePath());
-  log(tr("Opened %1: %2 trials").arg(path).arg(document_->trialCount()));
-  return true;
+  return sessionFiles_->open(path);
 }
 
 bool MainWindow::openSampleSession() {
-  try {
-    return openSession(QString::fromStdString(findSampleSession().string()));
-  } catch (const std::exception& error) {
-    showError(tr("Open the sample session"), QString::fromLocal8Bit(error.what()));
-    return false;
-  }
+  return sessionFiles_->openSample();
 }
 
 void MainWindow::newSession() {
-  if (!maybeSave()) return;
-  if (isRunning()) cancelRun();
-  try {
-    document_->reset(QString::fromStdString(findResource("models/blade_putter.json").string()));
-  } catch (const std::exception& error) {
-    showError(tr("New session"), QString::fromLocal8Bit(error.what()));
-  }
+  sessionFiles_->newSession();
 }
 
 bool MainWindow::saveSession() {
-  if (document_->filePath().isEmpty()) {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save session"), sessionFolderHint_,
-                                                      tr("Puttkin sessions (*.json)"));
-    return !path.isEmpty() && saveSessionAs(path);
-  }
-  return saveSessionAs(document_->filePath());
+  return sessionFiles_->save();
 }
 
 bool MainWindow::saveSessionAs(const QString& path) {
-  try {
-    document_->saveAs(path);
-  } catch (const std::exception& error) {
-    showError(tr("Save session"), QString::fromLocal8Bit(error.what()));
-    return false;
-  }
-  undoStack_->setClean();
-  addRecentSession(document_->filePath());
-  statusBar()->showMessage(tr("Saved %1").arg(document_->filePath()), 5000);
-  log(tr("Saved %1").arg(document_->filePath()));
-  return true;
+  return sessionFiles_->saveAs(path);
 }
 
-void MainWindow::pushSessionEdit(const QString& text, const SessionSnapshot& before) {
-  undoStack_->push(new SessionEditCommand(document_, text, before));
+void MainWindow::setInteractive(bool interactive) {
+  interactive_ = interactive;
+  sessionFiles_->setInteractive(interactive);
 }
 
 bool MainWindow::importRecording(const QString& path, bool askUser) {
@@ -568,39 +450,25 @@ bool MainWindow::importRecording(const QString& path, bool askUser) {
     showError(tr("Import recording"), QString::fromLocal8Bit(error.what()));
     return false;
   }
-  const io::Session& session = document_->session();
-  ImportDialog dialog(path, recording, document_->model(), session, sessionPanel_->currentTrial(),
-                      this);
+  ImportDialog dialog(path, recording, document_->model(), document_->session(),
+                      sessionPanel_->currentTrial(), this);
   if (askUser && dialog.exec() != QDialog::Accepted) return false;
   const ImportPlacement placement = dialog.placement();
-  const SessionSnapshot before = document_->snapshot();
-  SessionSnapshot after = before;
-  std::size_t trialIndex = 0;
-  if (placement.trial < 0) {
-    if (placement.newTrialName.isEmpty()) {
-      showError(tr("Import recording"), tr("The new trial needs a name."));
-      return false;
-    }
-    io::SessionTrial trial;
-    trial.name = placement.newTrialName.toStdString();
-    after.session.trials.push_back(trial);
-    after.trials.emplace_back();
-    trialIndex = after.session.trials.size() - 1;
-  } else {
-    trialIndex = static_cast<std::size_t>(placement.trial);
+  if (placement.trial < 0 && placement.newTrialName.isEmpty()) {
+    showError(tr("Import recording"), tr("The new trial needs a name."));
+    return false;
   }
-  io::SessionTrial& trial = after.session.trials.at(trialIndex);
-  const std::filesystem::path file = QFileInfo(path).absoluteFilePath().toStdString();
-  if (std::holds_alternative<ImuRecording>(recording)) {
-    trial.imuFiles[placement.sensor] = file;
-  } else {
-    trial.markerFile = file;
-  }
-  after.trials.at(trialIndex).stale = true;
-  document_->restore(after);
-  pushSessionEdit(tr("Import %1").arg(QFileInfo(path).fileName()), before);
-  sessionPanel_->setCurrentTrial(static_cast<int>(trialIndex));
-  log(tr("Imported %1 into %2").arg(path, QString::fromStdString(trial.name)));
+  undoStack_->push(document_
+                       ->recordingEdit(QFileInfo(path).absoluteFilePath().toStdString(),
+                                       std::holds_alternative<ImuRecording>(recording), placement,
+                                       tr("Import %1").arg(QFileInfo(path).fileName()))
+                       .release());
+  const int trial =
+      placement.trial < 0 ? static_cast<int>(document_->trialCount()) - 1 : placement.trial;
+  sessionPanel_->setCurrentTrial(trial);
+  log(tr("Imported %1 into %2")
+          .arg(path, QString::fromStdString(
+                         document_->session().trials.at(static_cast<std::size_t>(trial)).name)));
   return true;
 }
 
@@ -611,11 +479,10 @@ bool MainWindow::importStaticCapture(const QString& path) {
     showError(tr("Import static capture"), QString::fromLocal8Bit(error.what()));
     return false;
   }
-  const SessionSnapshot before = document_->snapshot();
-  SessionSnapshot after = before;
-  after.session.staticCaptureFile = QFileInfo(path).absoluteFilePath().toStdString();
-  document_->restore(after);
-  pushSessionEdit(tr("Static capture %1").arg(QFileInfo(path).fileName()), before);
+  undoStack_->push(document_
+                       ->staticCaptureEdit(QFileInfo(path).absoluteFilePath().toStdString(),
+                                           tr("Static capture %1").arg(QFileInfo(path).fileName()))
+                       .release());
   modelPanel_->setStaticCapture(QFileInfo(path).absoluteFilePath());
   modelPanel_->calibrate();
   return true;
@@ -629,11 +496,10 @@ bool MainWindow::importPutterModel(const QString& path) {
     showError(tr("Import putter model"), QString::fromLocal8Bit(error.what()));
     return false;
   }
-  const SessionSnapshot before = document_->snapshot();
-  SessionSnapshot after = before;
-  after.session.modelFile = QFileInfo(path).absoluteFilePath().toStdString();
-  document_->restore(after);
-  pushSessionEdit(tr("Putter model %1").arg(QFileInfo(path).fileName()), before);
+  undoStack_->push(document_
+                       ->modelFileEdit(QFileInfo(path).absoluteFilePath().toStdString(),
+                                       tr("Putter model %1").arg(QFileInfo(path).fileName()))
+                       .release());
   modelPanel_->setModel(model);  // the panel's modelChanged updates document and view
   return true;
 }
@@ -657,7 +523,7 @@ void MainWindow::setShownPipeline(const QString& pipeline) {
 }
 
 bool MainWindow::isRunning() const {
-  return runner_->isRunning();
+  return runController_->isRunning();
 }
 
 void MainWindow::runSelectedTrial() {
@@ -681,95 +547,28 @@ void MainWindow::startRun(std::vector<std::size_t> trials) {
     showError(tr("Run"), tr("The settings have a problem; see the settings panel."));
     return;
   }
-  AnalysisJob job;
-  job.session = document_->session();
-  job.model = document_->model();
-  job.settings = document_->settings();
-  for (const QString& name : checkedPipelines()) job.pipelines.push_back(name.toStdString());
-  if (job.pipelines.empty()) {
-    showError(tr("Run"), tr("Check at least one pipeline in Run > Pipelines."));
-    return;
-  }
-  job.trials = std::move(trials);
-  runTotal_ = job.trials.size();
-  runDone_ = 0;
-  progressBar_->setVisible(true);
-  progressBar_->setRange(0, static_cast<int>(runTotal_));
-  progressBar_->setValue(0);
-  progressLabel_->setText(tr("Starting…"));
-  log(tr("Running %1 on %2 trial(s)")
-          .arg(checkedPipelines().join(QStringLiteral(", ")))
-          .arg(runTotal_));
-  runner_->start(std::move(job));
-  updateActions();
+  if (runController_->start(std::move(trials), checkedPipelines())) updateActions();
 }
 
 void MainWindow::cancelRun() {
   if (!isRunning() && !isExportingReport()) return;
-  runner_->cancel();
-  reportExporter_->cancel();
-  progressLabel_->setText(tr("Cancelling…"));
+  runController_->cancel();
+  exportController_->cancelReport();
+  statusProgress_->setText(tr("Cancelling…"));
 }
 
 bool MainWindow::isExportingReport() const {
-  return reportExporter_->isRunning();
+  return exportController_->isExportingReport();
 }
 
 bool MainWindow::exportReport(const QString& pdfPath) {
-  if (isExportingReport()) return false;
-  ReportJob job;
-  job.session = document_->session();
-  job.sessionFile = document_->filePath().isEmpty() ? tr("(not saved)") : document_->filePath();
-  job.model = document_->model();
-  job.pdfPath = pdfPath;
-  reportPath_ = pdfPath;
-  for (const TrialState& state : document_->trials()) {
-    if (state.analysis) job.trials.push_back(state.analysis);
-  }
-  if (job.trials.empty()) {
-    showError(tr("Export report"), tr("No trial has results yet: run the pipelines first."));
-    return false;
-  }
-  const std::size_t trials = job.trials.size();
-  reportExporter_->start(std::move(job));
-  progressBar_->setVisible(true);
-  // A section per trial and the summary; not the busy indicator: it animates, which stalls.
-  progressBar_->setRange(0, static_cast<int>(trials) + 1);
-  progressBar_->setValue(0);
-  progressLabel_->setText(tr("Writing the report of %1 trial(s)…").arg(trials));
+  if (!exportController_->exportReport(pdfPath)) return false;
   updateActions();
   return true;
 }
 
 bool MainWindow::exportResults(const QString& folder) {
-  std::vector<analysis::TrialAnalysis> analysed;
-  try {
-    const std::filesystem::path out = folder.toStdString();
-    for (const TrialState& state : document_->trials()) {
-      if (!state.analysis) continue;
-      io::writeTrialOutputs(out / state.analysis->trialName, *state.analysis);
-      analysed.push_back(*state.analysis);
-    }
-    if (analysed.empty()) {
-      showError(tr("Export results"), tr("No trial has results yet: run the pipelines first."));
-      return false;
-    }
-    io::writeSessionTables(out, analysed);
-    std::vector<analysis::TrialMetrics> metrics;
-    for (const analysis::TrialAnalysis& trial : analysed) {
-      metrics.push_back(analysis::computeTrialMetrics(trial));
-    }
-    io::writeMetricTables(out, metrics);
-  } catch (const std::exception& error) {
-    showError(tr("Export results"), QString::fromLocal8Bit(error.what()));
-    return false;
-  }
-  log(tr("Exported %1 trial(s) to %2 (table.csv, runtimes.csv, metrics.csv, consistency.csv, "
-         "per-trial folders)")
-          .arg(analysed.size())
-          .arg(folder));
-  statusBar()->showMessage(tr("Exported to %1").arg(folder), 5000);
-  return true;
+  return exportController_->exportResults(folder);
 }
 
 bool MainWindow::export3dView(const QString& pngPath) {
@@ -794,60 +593,10 @@ void MainWindow::showTrial(int trial) {
     analysis = document_->trials()[static_cast<std::size_t>(trial)].analysis;
     phases = document_->session().trials[static_cast<std::size_t>(trial)].phases;
   }
-  // Plots and 3D scene of a trial cost 30-50 ms and one or two renders (0.1-0.3 s on
-  // software OpenGL): while a run goes, a result for the trial on show waits for the run's
-  // end rather than stall the window when it lands (the session panel shows it at once).
-  if (isRunning() && trial == drawnTrial_) {
-    redrawPending_ = true;
-    return;
-  }
-  if (trial == drawnTrial_ && analysis == drawnAnalysis_) {
-    // The same results: only the phase boundaries set by hand can have changed. Keeps the
-    // plots' zoom and the camera where the user left them.
-    if (analysis) trialPlots_->setPhaseOverride(phases);
-    return;
-  }
-  drawnTrial_ = trial;
-  drawnAnalysis_ = analysis;
-  redrawPending_ = false;
-  trialPlots_->setAnalysis(analysis, phases);
-  PlaybackScene scene;
-  if (analysis) {
-    const QString shown = shownPipelineBox_->currentText();
-    const bool validated = analysis->reference.has_value();
-    for (std::size_t p = 0; p < analysis->pipelines.size(); ++p) {
-      const estimation::PipelineResult& pipeline = analysis->pipelines[p];
-      for (std::size_t s = 0; s < pipeline.sensors.size(); ++s) {
-        const Trajectory& trajectory = io::outputTrajectory(*analysis, p, s);
-        scene.paths.push_back(
-            {QStringLiteral("%1 %2").arg(QString::fromStdString(pipeline.pipeline),
-                                         QString::fromStdString(pipeline.sensors[s].sensor)),
-             pipelineColour(QString::fromStdString(pipeline.pipeline), static_cast<int>(p))
-                 .lighter(s == 0 ? 100 : 130),
-             trajectory});
-        if (s == 0 && QString::fromStdString(pipeline.pipeline) == shown)
-          scene.poseFrom = trajectory;
-      }
-    }
-    if (validated) {
-      const auto& reference = analysis->reference->onImuClock;
-      for (std::size_t s = 0; s < reference.size(); ++s) {
-        scene.paths.push_back(
-            {tr("reference %1").arg(QString::fromStdString(document_->model().sensors.at(s).name)),
-             QColor(240, 240, 240), reference[s]});  // light on the dark background
-      }
-      if (!reference.empty()) scene.ghostFrom = reference[0];
-    }
-  }
-  putterView_->setScene(scene);
-  putterView_->resetView();
-  const auto [begin_s, end_s] = putterView_->timeRange();
-  playbackBar_->setRange(begin_s, end_s);
-  if (analysis) {
-    const double address_s = analysis->input.phases.staticBefore.end_s;
-    playbackBar_->setTime(address_s);
-    putterView_->setTime(address_s);
-  }
+  // While a run goes, a result for the trial on show is drawn at the run's end (the session
+  // panel shows it at once).
+  trialDisplay_->show(trial, std::move(analysis), phases, shownPipelineBox_->currentText(),
+                      document_->model(), isRunning());
 }
 
 bool MainWindow::setPhaseBoundary(int trial, estimation::PhaseBoundary boundary, double time_s) {
@@ -863,21 +612,16 @@ bool MainWindow::setPhaseBoundary(int trial, estimation::PhaseBoundary boundary,
   estimation::PhaseOverride phases = document_->session().trials[index].phases;
   estimation::boundaryTime(phases, boundary) = time_s;
   try {
-    // The boundaries as the next run will see them: detected with the current settings,
-    // then moved by hand.
-    const estimation::EstimationInput& input = analysis->input;
-    estimation::applyPhaseOverride(
-        estimation::segmentPhases(input.imus[0], input.imus[1],
-                                  document_->settings().estimation.phases),
-        phases, input.imus[0]);
+    document_->checkTrialPhases(index, phases);
   } catch (const std::exception& error) {
     showError(tr("Phase boundary"), QString::fromStdString(error.what()));
     trialPlots_->setPhaseOverride(document_->session().trials[index].phases);  // handles back
     return false;
   }
-  const SessionSnapshot before = document_->snapshot();
-  document_->setTrialPhases(index, phases);
-  pushSessionEdit(tr("Move %1 to %2 s").arg(what).arg(time_s, 0, 'f', 3), before);
+  undoStack_->push(
+      document_
+          ->trialPhasesEdit(index, phases, tr("Move %1 to %2 s").arg(what).arg(time_s, 0, 'f', 3))
+          .release());
   log(tr("%1: %2 set by hand to %3 s (results stale)")
           .arg(QString::fromStdString(document_->session().trials[index].name), what)
           .arg(time_s, 0, 'f', 3));
@@ -885,37 +629,21 @@ bool MainWindow::setPhaseBoundary(int trial, estimation::PhaseBoundary boundary,
 }
 
 bool MainWindow::applyFusedMountCorrection() {
-  const int trial = shownTrial_;
-  // A stale result's corrections are relative to another model (applying them twice would
-  // turn the mount twice).
-  const analysis::TrialAnalysis* analysis = nullptr;
-  if (trial >= 0 && static_cast<std::size_t>(trial) < document_->trialCount()) {
-    const TrialState& state = document_->trials()[static_cast<std::size_t>(trial)];
-    if (!state.stale) analysis = state.analysis.get();
-  }
-  const estimation::PipelineResult* fused = nullptr;
-  if (analysis) {
-    for (const estimation::PipelineResult& result : analysis->pipelines) {
-      if (!result.mountCorrections.empty()) fused = &result;
-    }
-  }
+  const estimation::PipelineResult* fused = document_->freshFusedResult(shownTrial_);
   if (fused == nullptr) {
     showError(tr("Mount correction"),
               tr("Run the fused pipeline on the selected trial first (again, when its results "
                  "are stale): it estimates the mounts of the current model."));
     return false;
   }
+  const std::string& trial =
+      document_->trials()[static_cast<std::size_t>(shownTrial_)].analysis->trialName;
   return replaceModelWithMountCorrections(
-      fused->mountCorrections,
-      tr("%1's fused estimate").arg(QString::fromStdString(analysis->trialName)));
+      fused->mountCorrections, tr("%1's fused estimate").arg(QString::fromStdString(trial)));
 }
 
 bool MainWindow::applySessionMountCorrection() {
-  std::vector<const analysis::TrialAnalysis*> analysed;
-  for (const auto& trial : document_->trials()) {
-    if (trial.analysis && !trial.stale) analysed.push_back(trial.analysis.get());
-  }
-  const analysis::SessionMountCorrection pooled = analysis::sessionMountCorrection(analysed);
+  const analysis::SessionMountCorrection pooled = document_->sessionMountCorrection();
   if (pooled.trials.empty()) {
     showError(tr("Mount correction"),
               tr("Run the fused pipeline on the session's trials first (again, when their "
@@ -954,9 +682,9 @@ void MainWindow::resetPhaseBoundaries() {
       document_->session().trials[static_cast<std::size_t>(trial)].phases.empty()) {
     return;
   }
-  const SessionSnapshot before = document_->snapshot();
-  document_->setTrialPhases(static_cast<std::size_t>(trial), {});
-  pushSessionEdit(tr("Reset phase boundaries"), before);
+  undoStack_->push(
+      document_->trialPhasesEdit(static_cast<std::size_t>(trial), {}, tr("Reset phase boundaries"))
+          .release());
 }
 
 void MainWindow::refreshSessionPlots() {
@@ -982,38 +710,6 @@ void MainWindow::updateActions() {
   exportReportAction_->setEnabled(!isExportingReport());
 }
 
-void MainWindow::addRecentSession(const QString& path) {
-  QSettings settings;
-  QStringList recent = settings.value(kRecentKey).toStringList();
-  recent.removeAll(path);
-  recent.prepend(path);
-  while (recent.size() > kMaxRecentSessions) recent.removeLast();
-  settings.setValue(kRecentKey, recent);
-  rebuildRecentMenu();
-}
-
-void MainWindow::rebuildRecentMenu() {
-  recentMenu_->clear();
-  const QStringList recent = QSettings().value(kRecentKey).toStringList();
-  for (const QString& path : recent) {
-    recentMenu_->addAction(path, this, [this, path] {
-      if (maybeSave()) openSession(path);
-    });
-  }
-  recentMenu_->setEnabled(!recent.isEmpty());
-}
-
-bool MainWindow::maybeSave() {
-  if (!document_->isModified() || !interactive_) return true;
-  const auto answer = QMessageBox::warning(
-      this, tr("Unsaved changes"),
-      tr("%1 has unsaved changes. Save them?").arg(document_->displayName()),
-      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-  if (answer == QMessageBox::Cancel) return false;
-  if (answer == QMessageBox::Save) return saveSession();
-  return true;
-}
-
 void MainWindow::log(const QString& text) {
   logView_->appendPlainText(QDateTime::currentDateTime().toString(QStringLiteral("HH:mm:ss  ")) +
                             text);
@@ -1027,11 +723,11 @@ void MainWindow::showError(const QString& title, const QString& text) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (!maybeSave()) {
+  if (!sessionFiles_->maybeSave()) {
     event->ignore();
     return;
   }
-  if (isRunning()) runner_->cancel();
+  if (isRunning()) runController_->cancel();
   saveLayout();
   event->accept();
 }
@@ -1046,7 +742,7 @@ void MainWindow::dropEvent(QDropEvent* event) {
     if (path.isEmpty()) continue;
     // A session file opens; anything else is a recording to import.
     if (path.endsWith(QStringLiteral(".json"), Qt::CaseInsensitive)) {
-      if (maybeSave()) openSession(path);
+      if (sessionFiles_->maybeSave()) openSession(path);
     } else {
       importRecording(path);
     }

@@ -1,7 +1,8 @@
 #pragma once
 // The workstation's main window: assembles the panels (session, 3D view with playback,
-// settings, putter model, plots, log) around one SessionDocument and one undo stack, and
-// runs the pipelines in the AnalysisRunner's worker thread. It computes nothing itself.
+// settings, putter model, plots, log) and the controllers (RunController: the pipelines in a
+// worker; ExportController: results and report) around one SessionDocument and one undo
+// stack, and routes the user's actions to them. It computes nothing itself.
 //
 // Every user action is also a public method (menus and toolbar call them; the GUI tests drive
 // them the same way). Errors are shown in a message box naming file, line and reason, logged,
@@ -18,23 +19,24 @@
 class QAction;
 class QActionGroup;
 class QComboBox;
-class QLabel;
 class QMenu;
 class QPlainTextEdit;
-class QProgressBar;
-class QToolButton;
 class QUndoStack;
 
 namespace puttkin::ui {
 
 class AnalysisRunner;
+class ExportController;
 class ModelPanel;
 class PlaybackBar;
 class PutterView;
+class RunController;
+class SessionFiles;
 class SessionPanel;
 class SessionPlots;
-class ReportExporter;
 class SettingsPanel;
+class StatusProgress;
+class TrialDisplay;
 class TrialPlots;
 
 class MainWindow : public QMainWindow {
@@ -101,7 +103,7 @@ class MainWindow : public QMainWindow {
 
   SessionDocument* document() const { return document_; }
   QUndoStack* undoStack() const { return undoStack_; }
-  AnalysisRunner* runner() const { return runner_; }
+  AnalysisRunner* runner() const;
   PutterView* putterView() const { return putterView_; }
   PlaybackBar* playbackBar() const { return playbackBar_; }
   TrialPlots* trialPlots() const { return trialPlots_; }
@@ -112,7 +114,7 @@ class MainWindow : public QMainWindow {
   /// The last error or notice shown to the user.
   QString lastMessage() const { return lastMessage_; }
   /// False: errors go to the log and lastMessage() only, no modal box (scripted use).
-  void setInteractive(bool interactive) { interactive_ = interactive; }
+  void setInteractive(bool interactive);
 
  signals:
   void runFinished(bool cancelled);
@@ -128,7 +130,18 @@ class MainWindow : public QMainWindow {
   void createPanels();
   void createActions();
   void createMenusAndToolbar();
+  /// The File menu's groups; addSessionActions returns the Open action (for the toolbar).
+  QAction* addSessionActions(QMenu* file);
+  void addImportActions(QMenu* file);
+  void addExportActions(QMenu* file);
+  void createRunMenu();
+  void createViewMenu();
+  /// The toolbar: open, save, undo, redo, the run actions and the 3D pipeline box.
+  void createToolbar(QAction* open, QAction* undo, QAction* redo);
   void connectDocument();
+  void connectPanels();
+  void connectControllers();
+  void onSessionReplaced();
   void restoreLayout();
   void saveLayout();
 
@@ -138,23 +151,20 @@ class MainWindow : public QMainWindow {
   void refreshSessionPlots();
   void updateTitle();
   void updateActions();
-  void addRecentSession(const QString& path);
-  void rebuildRecentMenu();
-  /// False when the user cancels (unsaved changes kept).
-  bool maybeSave();
   void log(const QString& text);
   /// Replaces the model by the current one with `corrections` applied (undoable), `origin`
   /// naming where they come from in the edit's name and the log.
   bool replaceModelWithMountCorrections(const std::vector<estimation::MountCorrection>& corrections,
                                         const QString& origin);
   void showError(const QString& title, const QString& text);
-  /// Pushes an undoable edit of the session from `before` to the current state.
-  void pushSessionEdit(const QString& text, const SessionSnapshot& before);
 
   SessionDocument* document_ = nullptr;
   QUndoStack* undoStack_ = nullptr;
-  AnalysisRunner* runner_ = nullptr;
-  ReportExporter* reportExporter_ = nullptr;
+  SessionFiles* sessionFiles_ = nullptr;
+  StatusProgress* statusProgress_ = nullptr;
+  RunController* runController_ = nullptr;
+  ExportController* exportController_ = nullptr;
+  TrialDisplay* trialDisplay_ = nullptr;
 
   PutterView* putterView_ = nullptr;
   PlaybackBar* playbackBar_ = nullptr;
@@ -164,8 +174,6 @@ class MainWindow : public QMainWindow {
   ModelPanel* modelPanel_ = nullptr;
   SessionPanel* sessionPanel_ = nullptr;
   QPlainTextEdit* logView_ = nullptr;
-  QProgressBar* progressBar_ = nullptr;
-  QLabel* progressLabel_ = nullptr;
   QComboBox* shownPipelineBox_ = nullptr;
 
   QAction* saveAction_ = nullptr;
@@ -175,21 +183,12 @@ class MainWindow : public QMainWindow {
   QAction* exportAction_ = nullptr;
   QAction* exportReportAction_ = nullptr;
   QActionGroup* pipelineActions_ = nullptr;
-  QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
 
   QString lastMessage_;
-  QString reportPath_;  ///< the PDF being (or last) exported
-  QString sessionFolderHint_;
   bool interactive_ = true;
   bool syncingPanels_ = false;  ///< the panels are being given the document's state
   int shownTrial_ = -1;
-  int drawnTrial_ = -1;  ///< the trial the plots and the 3D view show
-  /// The results they show (a trial redrawn with the same results only needs its phases).
-  std::shared_ptr<const analysis::TrialAnalysis> drawnAnalysis_;
-  bool redrawPending_ = false;  ///< its results changed during a run: redraw at the end
-  std::size_t runTotal_ = 0;
-  std::size_t runDone_ = 0;
   QByteArray defaultState_;
 };
 

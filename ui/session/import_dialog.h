@@ -11,18 +11,12 @@
 #include "core/io/file_format.h"
 #include "core/io/session_file.h"
 #include "core/model/putter_model.h"
+#include "ui/session/session_document.h"
 
 class QComboBox;
 class QLineEdit;
 
 namespace puttkin::ui {
-
-/// Where an accepted recording goes.
-struct ImportPlacement {
-  int trial = -1;        ///< index into the session's trials; -1 for a new trial
-  QString newTrialName;  ///< when trial == -1
-  std::string sensor;    ///< IMU files: the model sensor
-};
 
 class ImportDialog : public QDialog {
   Q_OBJECT

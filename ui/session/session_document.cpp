@@ -1,15 +1,46 @@
 #include "ui/session/session_document.h"
 
 #include <QFileInfo>
+#include <QUndoCommand>
 
 #include <filesystem>
+#include <functional>
 #include <utility>
 
 #include "core/analysis/session_analysis.h"
 #include "core/analysis/trial_files.h"
+#include "core/estimation/phase_segmentation.h"
 #include "core/model/putter_model_json.h"
 
 namespace puttkin::ui {
+namespace {
+
+/// An edit of the session: the first redo (when pushed) applies it and keeps the states before
+/// and after; undo restores the one before, a later redo the one after.
+class SessionEditCommand : public QUndoCommand {
+ public:
+  SessionEditCommand(SessionDocument* document, const QString& text, std::function<void()> apply)
+      : QUndoCommand(text), document_(document), apply_(std::move(apply)) {}
+  void undo() override { document_->restore(before_); }
+  void redo() override {
+    if (!apply_) {
+      document_->restore(after_);
+      return;
+    }
+    before_ = document_->snapshot();
+    apply_();
+    apply_ = nullptr;
+    after_ = document_->snapshot();
+  }
+
+ private:
+  SessionDocument* document_;
+  std::function<void()> apply_;  ///< null once applied
+  SessionSnapshot before_;
+  SessionSnapshot after_;
+};
+
+}  // namespace
 
 SessionDocument::SessionDocument(QObject* parent) : QObject(parent) {}
 
@@ -83,6 +114,35 @@ QString SessionDocument::displayName() const {
   return tr("untitled session");
 }
 
+const estimation::PipelineResult* SessionDocument::freshFusedResult(int trial) const {
+  if (trial < 0 || static_cast<std::size_t>(trial) >= trials_.size()) return nullptr;
+  const TrialState& state = trials_[static_cast<std::size_t>(trial)];
+  if (state.stale || !state.analysis) return nullptr;
+  const estimation::PipelineResult* fused = nullptr;
+  for (const estimation::PipelineResult& result : state.analysis->pipelines) {
+    if (!result.mountCorrections.empty()) fused = &result;
+  }
+  return fused;
+}
+
+analysis::SessionMountCorrection SessionDocument::sessionMountCorrection() const {
+  std::vector<const analysis::TrialAnalysis*> fresh;
+  for (const TrialState& trial : trials_) {
+    if (trial.analysis && !trial.stale) fresh.push_back(trial.analysis.get());
+  }
+  return analysis::sessionMountCorrection(fresh);
+}
+
+void SessionDocument::checkTrialPhases(std::size_t trial,
+                                       const estimation::PhaseOverride& phases) const {
+  if (trial >= trials_.size() || !trials_[trial].analysis) return;
+  const estimation::EstimationInput& input = trials_[trial].analysis->input;
+  if (input.imus.size() < 2) return;
+  (void)estimation::applyPhaseOverride(
+      estimation::segmentPhases(input.imus[0], input.imus[1], settings_.estimation.phases), phases,
+      input.imus[0]);
+}
+
 void SessionDocument::markAllStale() {
   for (std::size_t t = 0; t < trials_.size(); ++t) {
     if (trials_[t].stale) continue;
@@ -126,6 +186,55 @@ void SessionDocument::setTrialError(std::size_t trial, const QString& error) {
   if (trial >= trials_.size()) return;
   trials_[trial].error = error;
   emit trialChanged(static_cast<int>(trial));
+}
+
+std::unique_ptr<QUndoCommand> SessionDocument::trialPhasesEdit(
+    std::size_t trial, const estimation::PhaseOverride& phases, const QString& text) {
+  return std::make_unique<SessionEditCommand>(
+      this, text, [this, trial, phases] { setTrialPhases(trial, phases); });
+}
+
+std::unique_ptr<QUndoCommand> SessionDocument::snapshotEdit(
+    const QString& text, std::function<void(SessionSnapshot&)> change) {
+  return std::make_unique<SessionEditCommand>(this, text, [this, change = std::move(change)] {
+    SessionSnapshot after = snapshot();
+    change(after);
+    restore(after);
+  });
+}
+
+std::unique_ptr<QUndoCommand> SessionDocument::recordingEdit(const std::filesystem::path& file,
+                                                             bool imu,
+                                                             const ImportPlacement& placement,
+                                                             const QString& text) {
+  return snapshotEdit(text, [file, imu, placement](SessionSnapshot& after) {
+    auto index = static_cast<std::size_t>(placement.trial);
+    if (placement.trial < 0) {
+      io::SessionTrial trial;
+      trial.name = placement.newTrialName.toStdString();
+      after.session.trials.push_back(trial);
+      after.trials.emplace_back();
+      index = after.session.trials.size() - 1;
+    }
+    io::SessionTrial& trial = after.session.trials.at(index);
+    if (imu) {
+      trial.imuFiles[placement.sensor] = file;
+    } else {
+      trial.markerFile = file;
+    }
+    after.trials.at(index).stale = true;
+  });
+}
+
+std::unique_ptr<QUndoCommand> SessionDocument::staticCaptureEdit(const std::filesystem::path& file,
+                                                                 const QString& text) {
+  return snapshotEdit(text,
+                      [file](SessionSnapshot& after) { after.session.staticCaptureFile = file; });
+}
+
+std::unique_ptr<QUndoCommand> SessionDocument::modelFileEdit(const std::filesystem::path& file,
+                                                             const QString& text) {
+  return snapshotEdit(text, [file](SessionSnapshot& after) { after.session.modelFile = file; });
 }
 
 SessionSnapshot SessionDocument::snapshot() const {

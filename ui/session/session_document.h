@@ -3,19 +3,27 @@
 // model in use (calibrated from the session's static capture), the analysis settings, and
 // per trial its last results and whether they are stale (computed with other settings or
 // another model than the current ones). Data only: no widgets; every change emits a signal.
+// The edits a user undoes come as QUndoCommands (the ...Edit functions) for the window's undo
+// stack. GUI thread only.
 
 #include <QObject>
 #include <QString>
 #include <QStringList>
 
 #include <cstddef>
+#include <filesystem>
+#include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
+#include "core/analysis/session_analysis.h"
 #include "core/analysis/trial_analysis.h"
 #include "core/io/session_file.h"
 #include "core/io/settings_file.h"
 #include "core/model/putter_model.h"
+
+class QUndoCommand;
 
 namespace puttkin::ui {
 
@@ -29,6 +37,13 @@ struct TrialState {
 struct SessionSnapshot {
   io::Session session;
   std::vector<TrialState> trials;
+};
+
+/// Where an imported recording goes.
+struct ImportPlacement {
+  int trial = -1;        ///< index into the session's trials; -1 for a new trial
+  QString newTrialName;  ///< when trial == -1
+  std::string sensor;    ///< IMU files: the model sensor
 };
 
 class SessionDocument : public QObject {
@@ -59,6 +74,17 @@ class SessionDocument : public QObject {
   const std::vector<TrialState>& trials() const { return trials_; }
   std::size_t trialCount() const { return trials_.size(); }
 
+  /// Trial `trial`'s fused result (its last pipeline with mount corrections) when its results
+  /// are not stale, so that the corrections are relative to the current model (a stale one's
+  /// are relative to another: applying them would turn the mounts twice). Null otherwise.
+  const estimation::PipelineResult* freshFusedResult(int trial) const;
+  /// analysis::sessionMountCorrection over the trials whose results are not stale.
+  analysis::SessionMountCorrection sessionMountCorrection() const;
+  /// Throws std::invalid_argument (with the reason) when `phases`, set by hand on trial
+  /// `trial`, would put its boundaries out of order with those its next run detects (with
+  /// the current settings, on the IMUs of its last results). Nothing to check without results.
+  void checkTrialPhases(std::size_t trial, const estimation::PhaseOverride& phases) const;
+
   void setSettings(const io::AnalysisSettings& settings);  ///< every trial becomes stale
   void setModel(const model::PutterModel& model);          ///< every trial becomes stale
   void setTrialResult(std::size_t trial, std::shared_ptr<const analysis::TrialAnalysis> result);
@@ -66,6 +92,27 @@ class SessionDocument : public QObject {
   /// The trial's phase boundaries set by hand (the session file's "phases"); its results
   /// become stale.
   void setTrialPhases(std::size_t trial, const estimation::PhaseOverride& phases);
+
+  // Undoable edits. Each returns a command for an undo stack: pushing it applies the edit,
+  // undo restores the session and the trials' states from before it, redo those after it.
+  // `text` names the edit in the Edit menu.
+
+  /// Trial `trial`'s phase boundaries set by hand (as setTrialPhases).
+  std::unique_ptr<QUndoCommand> trialPhasesEdit(std::size_t trial,
+                                                const estimation::PhaseOverride& phases,
+                                                const QString& text);
+  /// Recording `file` into the trial `placement` names (or a new one at the end): as the IMU
+  /// file of `placement.sensor` when `imu`, else as the trial's marker file. That trial's
+  /// results become stale.
+  std::unique_ptr<QUndoCommand> recordingEdit(const std::filesystem::path& file, bool imu,
+                                              const ImportPlacement& placement,
+                                              const QString& text);
+  /// `file` as the session's static capture (the model is calibrated from it apart).
+  std::unique_ptr<QUndoCommand> staticCaptureEdit(const std::filesystem::path& file,
+                                                  const QString& text);
+  /// `file` as the session's putter model file (the model itself changes through setModel).
+  std::unique_ptr<QUndoCommand> modelFileEdit(const std::filesystem::path& file,
+                                              const QString& text);
 
   SessionSnapshot snapshot() const;
   /// Replaces session and trial states (an undoable edit or its undo). Marks modified.
@@ -82,6 +129,9 @@ class SessionDocument : public QObject {
 
  private:
   void markAllStale();
+  /// An edit that applies `change` to the current state (a restore).
+  std::unique_ptr<QUndoCommand> snapshotEdit(const QString& text,
+                                             std::function<void(SessionSnapshot&)> change);
 
   io::Session session_;
   QString filePath_;
