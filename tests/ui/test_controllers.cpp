@@ -35,15 +35,17 @@ QString sampleSession() {
   return QString::fromStdString(puttkin::findSampleSession().string());
 }
 
-/// The file's bytes; summary.json without its "runtime_s" lines (they differ run to run).
+/// The file's bytes; summary.json and table.csv without their runtime lines (they differ run
+/// to run).
 QByteArray comparable(const QString& path) {
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly)) return {};
-  if (!path.endsWith(QLatin1String("summary.json"))) return file.readAll();
+  if (!path.endsWith(QLatin1String("summary.json")) && !path.endsWith(QLatin1String("table.csv")))
+    return file.readAll();
   QByteArray kept;
   while (!file.atEnd()) {
     const QByteArray line = file.readLine();
-    if (!line.contains("\"runtime_s\"")) kept += line;
+    if (!line.contains("runtime_s")) kept += line;
   }
   return kept;
 }
