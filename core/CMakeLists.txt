@@ -27,8 +27,10 @@ add_library(puttkin_core STATIC
   estimation/madgwick.h
   common/resources.cpp
   common/resources.h
+  common/rotation.h
   common/run_control.h
   common/statistics.h
+  common/units.h
   estimation/phase_segmentation.cpp
   estimation/phase_segmentation.h
   estimation/pipeline.cpp

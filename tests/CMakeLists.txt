@@ -33,6 +33,7 @@ add_executable(puttkin_core_tests
   core/test_recording_summary.cpp
   core/test_resample.cpp
   core/test_rigid_fit.cpp
+  core/test_rotation.cpp
   core/test_session_file.cpp
   core/test_settings_file.cpp
   core/test_stroke_motion.cpp
@@ -42,6 +43,7 @@ add_executable(puttkin_core_tests
   core/test_strapdown.cpp
   core/test_text.cpp
   core/test_time_sync.cpp
+  core/test_trajectory.cpp
   core/test_trial_series.cpp
   core/test_trial_validation.cpp
   core/test_validation_metrics.cpp

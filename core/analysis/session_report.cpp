@@ -14,6 +14,7 @@
 #include "core/analysis/session_analysis.h"
 #include "core/analysis/session_table.h"
 #include "core/analysis/trial_series.h"
+#include "core/common/units.h"
 #include "core/io/analysis_writer.h"
 #include "core/model/putter_posing.h"
 
@@ -21,7 +22,6 @@ namespace puttkin::analysis {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
 /// "x, y, z" of `v` times `scale`.
 std::string vectorText(const Eigen::Vector3d& v, double scale, int decimals) {
@@ -492,7 +492,7 @@ ReportSection trialSection(const TrialAnalysis& trial, const TrialMetrics& metri
     }
     for (const estimation::SensorEstimate& sensor : result.sensors) {
       parameters.rows.push_back({result.pipeline, sensor.sensor, reportNumber(sensor.beta_rad_s, 4),
-                                 vectorText(sensor.gyroBias_rad_s, kDegPerRad, 3),
+                                 vectorText(sensor.gyroBias_rad_s, kRadToDeg, 3),
                                  vectorText(sensor.accBias_m_s2, 1.0, 3)});
     }
   }

@@ -10,11 +10,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/common/rotation.h"
+#include "core/common/units.h"
+
 namespace puttkin::analysis {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = 180.0 / kPi;
 
 [[noreturn]] void refuse(const std::string& reason) {
   throw std::invalid_argument("stroke metrics: " + reason);
@@ -27,27 +27,9 @@ std::string seconds(double t_s) {
   return text.str();
 }
 
-// Rotation vector of a rotation matrix (axis times angle).
-Eigen::Vector3d logOf(const Eigen::Matrix3d& rotation) {
-  const Eigen::AngleAxisd angleAxis(rotation);
-  return angleAxis.angle() * angleAxis.axis();
-}
-
-Eigen::Matrix3d expOf(const Eigen::Vector3d& vector_rad) {
-  const double angle = vector_rad.norm();
-  if (angle < 1e-300) return Eigen::Matrix3d::Identity();
-  return Eigen::AngleAxisd(angle, vector_rad / angle).toRotationMatrix();
-}
-
 void checkShape(const Trajectory& trajectory, const char* name) {
+  requireConsistentShape(trajectory, std::string("stroke metrics: the ") + name + " trajectory");
   const std::size_t n = trajectory.size();
-  const auto rows = static_cast<Eigen::Index>(n);
-  if (trajectory.orientation.size() != n || trajectory.position_m.rows() != rows ||
-      trajectory.velocity_m_s.rows() != rows ||
-      !(trajectory.valid.empty() || trajectory.valid.size() == n)) {
-    refuse(std::string("the ") + name + " trajectory has " + std::to_string(n) +
-           " times but not one orientation, position, velocity (and validity flag) per time");
-  }
   for (std::size_t k = 0; k < n; ++k) {
     if (!std::isfinite(trajectory.time_s[k]) ||
         (k > 0 && !(trajectory.time_s[k] > trajectory.time_s[k - 1]))) {
@@ -118,7 +100,7 @@ Kinematics kinematicsOf(const Trajectory& head, const Trajectory& shaft,
     Eigen::Vector3d rate_rad_s = Eigen::Vector3d::Zero();
     if (after != before) {
       // R_after = exp(w dt) R_before for w in the trajectory's frame.
-      rate_rad_s = logOf(kinematics.head[after] * kinematics.head[before].transpose()) /
+      rate_rad_s = rotationVector(kinematics.head[after] * kinematics.head[before].transpose()) /
                    (kinematics.time_s[after] - kinematics.time_s[before]);
     }
     kinematics.centre_m_s[k] = head.velocity_m_s.row(static_cast<Eigen::Index>(k)).transpose() +
@@ -160,9 +142,11 @@ ImpactState extrapolateToImpact(const Kinematics& kinematics, double impact_s, s
   state.velocity_m_s = 0.5 * (reach + 1.0) * (reach + 2.0) * kinematics.centre_m_s[k1] -
                        reach * (reach + 2.0) * kinematics.centre_m_s[k2] +
                        0.5 * reach * (reach + 1.0) * kinematics.centre_m_s[k3];
-  state.head = expOf(reach * logOf(kinematics.head[k1] * kinematics.head[k2].transpose())) *
+  state.head = rotationMatrixFromVector(
+                   reach * rotationVector(kinematics.head[k1] * kinematics.head[k2].transpose())) *
                kinematics.head[k1];
-  state.shaft = expOf(reach * logOf(kinematics.shaft[k1] * kinematics.shaft[k2].transpose())) *
+  state.shaft = rotationMatrixFromVector(reach * rotationVector(kinematics.shaft[k1] *
+                                                                kinematics.shaft[k2].transpose())) *
                 kinematics.shaft[k1];
   return state;
 }
@@ -183,16 +167,19 @@ ImpactState fitToImpact(const Kinematics& kinematics, double impact_s, std::size
     const double tau_s = kinematics.time_s[k] - impact_s;
     cubic.row(i) << 1.0, tau_s, tau_s * tau_s, tau_s * tau_s * tau_s;
     centre.row(i) = kinematics.centre_m[k].transpose();
-    headRotation.row(i) = logOf(kinematics.head[k] * kinematics.head[last].transpose()).transpose();
+    headRotation.row(i) =
+        rotationVector(kinematics.head[k] * kinematics.head[last].transpose()).transpose();
     shaftRotation.row(i) =
-        logOf(kinematics.shaft[k] * kinematics.shaft[last].transpose()).transpose();
+        rotationVector(kinematics.shaft[k] * kinematics.shaft[last].transpose()).transpose();
   }
   const auto qr = cubic.colPivHouseholderQr();
   const auto quadratic = cubic.leftCols(3).colPivHouseholderQr();
   ImpactState state;
   state.velocity_m_s = qr.solve(centre).row(1).transpose();
-  state.head = expOf(quadratic.solve(headRotation).row(0).transpose()) * kinematics.head[last];
-  state.shaft = expOf(quadratic.solve(shaftRotation).row(0).transpose()) * kinematics.shaft[last];
+  state.head = rotationMatrixFromVector(quadratic.solve(headRotation).row(0).transpose()) *
+               kinematics.head[last];
+  state.shaft = rotationMatrixFromVector(quadratic.solve(shaftRotation).row(0).transpose()) *
+                kinematics.shaft[last];
   return state;
 }
 
@@ -686,22 +673,22 @@ const std::vector<StrokeMetricField>& strokeMetricFields() {
        &StrokeMetrics::maxHeadHeight_m},
       {"head_speed_impact_m_s", "Head speed at impact", "m/s", 1.0, 3,
        &StrokeMetrics::impactHeadSpeed_m_s},
-      {"path_impact_deg", "Path at impact", "deg", kDeg, 2, &StrokeMetrics::pathAngle_rad},
-      {"rise_angle_impact_deg", "Rise angle at impact", "deg", kDeg, 2,
+      {"path_impact_deg", "Path at impact", "deg", kRadToDeg, 2, &StrokeMetrics::pathAngle_rad},
+      {"rise_angle_impact_deg", "Rise angle at impact", "deg", kRadToDeg, 2,
        &StrokeMetrics::riseAngle_rad},
-      {"face_angle_impact_deg", "Face angle at impact", "deg", kDeg, 2,
+      {"face_angle_impact_deg", "Face angle at impact", "deg", kRadToDeg, 2,
        &StrokeMetrics::faceAngleImpact_rad},
-      {"face_to_path_impact_deg", "Face to path at impact", "deg", kDeg, 2,
+      {"face_to_path_impact_deg", "Face to path at impact", "deg", kRadToDeg, 2,
        &StrokeMetrics::faceToPath_rad},
-      {"loft_change_impact_deg", "Loft change at impact", "deg", kDeg, 2,
+      {"loft_change_impact_deg", "Loft change at impact", "deg", kRadToDeg, 2,
        &StrokeMetrics::loftChange_rad},
-      {"lie_change_impact_deg", "Lie change at impact", "deg", kDeg, 2,
+      {"lie_change_impact_deg", "Lie change at impact", "deg", kRadToDeg, 2,
        &StrokeMetrics::lieChange_rad},
-      {"shaft_lean_address_deg", "Shaft lean at address", "deg", kDeg, 2,
+      {"shaft_lean_address_deg", "Shaft lean at address", "deg", kRadToDeg, 2,
        &StrokeMetrics::shaftLeanAddress_rad},
-      {"shaft_lean_change_impact_deg", "Shaft lean change at impact", "deg", kDeg, 2,
+      {"shaft_lean_change_impact_deg", "Shaft lean change at impact", "deg", kRadToDeg, 2,
        &StrokeMetrics::shaftLeanChange_rad},
-      {"face_rotation_top_deg", "Face rotation at the top", "deg", kDeg, 2,
+      {"face_rotation_top_deg", "Face rotation at the top", "deg", kRadToDeg, 2,
        &StrokeMetrics::faceRotationTop_rad},
   };
   return fields;

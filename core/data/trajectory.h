@@ -5,6 +5,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace puttkin {
@@ -23,5 +25,23 @@ struct Trajectory {
   std::size_t size() const { return time_s.size(); }
   bool isValid(std::size_t sample) const { return valid.empty() || valid[sample]; }
 };
+
+/// Throws std::invalid_argument unless `trajectory` holds one orientation, position row and
+/// velocity row per time (and one validity flag per time, or none). `what` starts the message
+/// and names the caller and the trajectory, e.g. "metrics: the estimate".
+inline void requireConsistentShape(const Trajectory& trajectory, const std::string& what) {
+  const std::size_t n = trajectory.size();
+  const auto rows = static_cast<Eigen::Index>(n);
+  if (trajectory.orientation.size() != n || trajectory.position_m.rows() != rows ||
+      trajectory.velocity_m_s.rows() != rows ||
+      !(trajectory.valid.empty() || trajectory.valid.size() == n)) {
+    throw std::invalid_argument(what + " has " + std::to_string(n) + " times but " +
+                                std::to_string(trajectory.orientation.size()) + " orientations, " +
+                                std::to_string(trajectory.position_m.rows()) + " positions, " +
+                                std::to_string(trajectory.velocity_m_s.rows()) +
+                                " velocities and " + std::to_string(trajectory.valid.size()) +
+                                " validity flags (one per time, or no flags)");
+  }
+}
 
 }  // namespace puttkin

@@ -10,12 +10,11 @@
 #include <utility>
 
 #include "core/common/statistics.h"
+#include "core/common/units.h"
 #include "core/estimation/strapdown.h"
 
 namespace puttkin::estimation {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 /// The kinematic ties define velocity and position from the accelerations; they measure
 /// nothing. Their sigmas are the accelerometer's contribution to one step divided by this:
@@ -474,8 +473,7 @@ model::PutterModel applyMountCorrections(const model::PutterModel& model,
     model::Sensor& sensor = corrected.sensors[*index];
     const Eigen::Vector3d rotation_rad = correction.rotation_deg / kRadToDeg;
     sensor.rotationSensorToLink =
-        sensor.rotationSensorToLink *
-        fused::quaternionFromVector<double>(rotation_rad).toRotationMatrix();
+        sensor.rotationSensorToLink * quaternionFromRotationVector(rotation_rad).toRotationMatrix();
     const Eigen::Matrix3d linkToWorld = frames.links.at(sensor.link).linear();
     const Eigen::Matrix3d referenceToWorld = frames.sensors.at(0).linear();
     sensor.position_m += linkToWorld.transpose() * referenceToWorld * correction.leverArm_m;

@@ -50,6 +50,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/rotation.h"
 #include "core/common/run_control.h"
 #include "core/estimation/pipeline.h"
 #include "core/model/putter_model.h"
@@ -111,37 +112,6 @@ Eigen::Quaternion<T> quaternionAt(const T* wxyz) {
   return Eigen::Quaternion<T>(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
 }
 
-/// The rotation vector of the unit quaternion `q` (angle in [0, pi] about its axis). As
-/// ceres::QuaternionToAngleAxis: exact first-order derivatives at the identity.
-template <typename T>
-Vector3<T> rotationVector(const Eigen::Quaternion<T>& q) {
-  using std::atan2;
-  using std::sqrt;
-  const Vector3<T> v = q.vec();
-  const T sinSquared = v.squaredNorm();
-  if (!(sinSquared > T(0))) return T(2) * v;
-  const T sinHalf = sqrt(sinSquared);
-  // The shorter of q and -q: an angle within [0, pi].
-  const T angle = q.w() < T(0) ? T(2) * atan2(-sinHalf, -q.w()) : T(2) * atan2(sinHalf, q.w());
-  return (angle / sinHalf) * v;
-}
-
-/// The unit quaternion of rotation vector `phi` (rad).
-template <typename T>
-Eigen::Quaternion<T> quaternionFromVector(const Vector3<T>& phi) {
-  using std::cos;
-  using std::sin;
-  using std::sqrt;
-  const T angleSquared = phi.squaredNorm();
-  if (!(angleSquared > T(0))) {
-    return Eigen::Quaternion<T>(T(1), T(0.5) * phi.x(), T(0.5) * phi.y(), T(0.5) * phi.z());
-  }
-  const T angle = sqrt(angleSquared);
-  const T scale = sin(T(0.5) * angle) / angle;
-  return Eigen::Quaternion<T>(cos(T(0.5) * angle), scale * phi.x(), scale * phi.y(),
-                              scale * phi.z());
-}
-
 /// The body rate (reference frame, rad/s) that turns q_{k-1} into q_k in `dt_s`.
 template <typename T>
 Vector3<T> bodyRate(const T* previous, const T* current, double dt_s) {
@@ -153,7 +123,7 @@ Vector3<T> bodyRate(const T* previous, const T* current, double dt_s) {
 template <typename T>
 Eigen::Quaternion<T> correctedMount(const Eigen::Quaterniond& modelMount, const T* correction) {
   return modelMount.cast<T>() *
-         quaternionFromVector<T>(Vector3<T>(correction[0], correction[1], correction[2]));
+         quaternionFromRotationVector<T>(Vector3<T>(correction[0], correction[1], correction[2]));
 }
 
 /// Gyroscope of one sensor over one interval. Blocks: q_{k-1} (4), q_k (4), gyro bias (3),
@@ -169,7 +139,7 @@ struct GyroResidual {
                   T* residual) const {
     const Eigen::Quaternion<T> gyroToReference =
         correctedMount(modelMount, mount) *
-        quaternionFromVector<T>(Vector3<T>(axes[0], axes[1], axes[2]));
+        quaternionFromRotationVector<T>(Vector3<T>(axes[0], axes[1], axes[2]));
     const Vector3<T> rate = gyroToReference.conjugate() * bodyRate(previous, current, dt_s);
     for (int i = 0; i < 3; ++i) {
       residual[i] = (T(measured_rad_s[i]) - bias[i] - rate[i]) / T(sigma_rad_s);
@@ -222,7 +192,7 @@ struct MountedForceResidual {
                                    angularAcceleration.cross(lever) + rate.cross(rate.cross(lever));
     const Eigen::Quaternion<T> accToReference =
         correctedMount(modelMount, mount) *
-        quaternionFromVector<T>(Vector3<T>(axes[0], axes[1], axes[2]));
+        quaternionFromRotationVector<T>(Vector3<T>(axes[0], axes[1], axes[2]));
     const Vector3<T> force = accToReference.conjugate() * inReference;
     for (int i = 0; i < 3; ++i) {
       residual[i] = (T(measured_m_s2[i]) - bias[i] - force[i]) / T(sigma_m_s2);

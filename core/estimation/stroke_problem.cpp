@@ -8,6 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/common/units.h"
 #include "core/estimation/strapdown.h"
 
 namespace puttkin::estimation {
@@ -16,7 +17,6 @@ namespace {
 constexpr int kParametersPerSensor = 7;
 using SensorJet = ceres::Jet<double, kParametersPerSensor>;
 using PairJet = ceres::Jet<double, 2 * kParametersPerSensor>;
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 /// angle(e)^2 of a unit quaternion, smooth at e = identity (where |vec| has no derivative).
 template <typename T>

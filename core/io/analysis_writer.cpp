@@ -7,13 +7,12 @@
 #include <system_error>
 
 #include "core/analysis/session_table.h"
+#include "core/common/units.h"
 #include "core/io/atomic_file.h"
 #include "core/io/csv_table_writer.h"
 
 namespace puttkin::io {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 nlohmann::ordered_json number(double value) {
   return std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json(nullptr);

@@ -27,6 +27,7 @@
 
 #include <Eigen/Geometry>
 
+#include "core/common/units.h"
 #include "core/data/imu_recording.h"
 #include "core/io/imu_readers.h"
 #include "core/io/text.h"
@@ -41,7 +42,6 @@ inline constexpr unsigned kPacketCounterBits = 16;    ///< Xsens PacketCounter w
 inline constexpr unsigned kSampleTimeFineBits = 32;   ///< SampleTimeFine wraps at 2^32
 inline constexpr double kMtManagerTickRate_hz = 1e4;  ///< MT Manager SampleTimeFine: 0.1 ms
 inline constexpr double kDotTickRate_hz = 1e6;        ///< DOT SampleTimeFine: 1 us
-inline constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 /// Limits of gap filling. Beyond them the file is an error rather than an allocation of
 /// gigabytes of made-up rows: one gap may not exceed kMaxPacketsPerGap packets nor

@@ -15,10 +15,11 @@
 #include <optional>
 #include <sstream>
 
+#include "core/common/units.h"
+
 namespace puttkin::model {
 namespace {
 
-constexpr double kDegreesPerRadian = 180.0 / M_PI;
 constexpr double kMillimetresPerMetre = 1000.0;
 // Base pose unknowns: 3 for the rotation (tangent space of the quaternion), 3 for the position.
 constexpr std::size_t kBasePoseUnknowns = 6;
@@ -438,7 +439,7 @@ CalibrationResult calibrate(const PutterModel& model, const MarkerRecording& cap
 }
 
 double toDisplayUnits(DhParameter parameter, double siValue) {
-  return siValue * (isAngle(parameter) ? kDegreesPerRadian : kMillimetresPerMetre);
+  return siValue * (isAngle(parameter) ? kRadToDeg : kMillimetresPerMetre);
 }
 
 const char* displayUnit(DhParameter parameter) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/common/units.h"
 #include "core/io/atomic_file.h"
 #include "core/io/read_error.h"
 #include "core/io/text.h"
@@ -14,7 +15,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-constexpr double kDegreesPerRadian = 180.0 / M_PI;
 // Hand-written matrices ("0.9397") are accepted to this tolerance and then made exact.
 constexpr double kRotationReadTolerance = 1e-3;
 // A model file is a few kB; refuse to read a large file given by mistake.
@@ -33,10 +33,10 @@ const char* fileKey(DhParameter parameter) {
 
 /// File value (deg or m) to SI (rad or m) and back.
 double toSi(DhParameter parameter, double fileValue) {
-  return isAngle(parameter) ? fileValue / kDegreesPerRadian : fileValue;
+  return isAngle(parameter) ? fileValue / kRadToDeg : fileValue;
 }
 double toFile(DhParameter parameter, double siValue) {
-  return isAngle(parameter) ? siValue * kDegreesPerRadian : siValue;
+  return isAngle(parameter) ? siValue * kRadToDeg : siValue;
 }
 
 /// Rounds to 10 decimals so that a saved file reads "90.0", not "90.00000000000001". Dividing

@@ -7,6 +7,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/common/units.h"
 #include "core/io/atomic_file.h"
 #include "core/io/c3d_writer.h"
 #include "core/io/csv_table_writer.h"
@@ -18,7 +19,6 @@ namespace puttkin::sim {
 namespace {
 
 using Json = nlohmann::ordered_json;
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 constexpr int kNexusDigits = 6;  // Nexus exports 6 significant digits (0.01 mm at 1 m)
 
 Json vectorJson(const Eigen::Vector3d& v) {

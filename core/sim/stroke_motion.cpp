@@ -4,10 +4,10 @@
 #include <cmath>
 #include <random>
 
+#include "core/common/units.h"
+
 namespace puttkin::sim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // 0 -> 1 with zero velocity and acceleration at both ends (C2), for blends.
 double smoothStep(double u) {

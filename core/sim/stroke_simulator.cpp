@@ -5,11 +5,13 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/common/rotation.h"
+#include "core/common/units.h"
+
 namespace puttkin::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kGravity_m_s2 = 9.81;      // METHOD.md: g = (0, 0, -9.81) in the world
+constexpr double kGravity_m_s2 = 9.81;      // g = (0, 0, -9.81) in the world (docs/SIMULATOR.md)
 constexpr double kDerivativeStep_s = 2e-5;  // central differences of the analytic motion
 constexpr double kTickRate_hz = 1e4;        // MT Manager SampleTimeFine
 
@@ -20,12 +22,6 @@ double uniform(std::mt19937_64& random, double low, double high) {
 Eigen::Vector3d gaussian(std::mt19937_64& random, double sigma) {
   std::normal_distribution<double> normal(0.0, sigma);
   return {normal(random), normal(random), normal(random)};
-}
-
-Eigen::Matrix3d rotationVector(const Eigen::Vector3d& vector_rad) {
-  const double angle = vector_rad.norm();
-  if (angle < 1e-300) return Eigen::Matrix3d::Identity();
-  return Eigen::AngleAxisd(angle, vector_rad / angle).toRotationMatrix();
 }
 
 // Rotation `rotation` about the point `point`.
@@ -83,7 +79,7 @@ Eigen::Isometry3d bodyPose(const Placement& placement, const StrokeSample& sampl
   Eigen::Isometry3d swing =
       rotateAbout(placement.pivot_m,
                   Eigen::AngleAxisd(sample.swing_rad, placement.swingAxis).toRotationMatrix() *
-                      rotationVector(sample.tremorRotation_rad));
+                      rotationMatrixFromVector(sample.tremorRotation_rad));
   swing.pretranslate(sample.sway_m * placement.target + sample.tremorShift_m);
   return swing * face * placement.matFromBase;
 }
@@ -102,9 +98,9 @@ SensorKinematics sensorKinematics(const StrokeMotion& motion, const Placement& p
   const Eigen::Isometry3d after = bodyPose(placement, motion.at(t_s + h)) * baseFromSensor;
   const Eigen::Vector3d acceleration =
       (after.translation() - 2.0 * now.translation() + before.translation()) / (h * h);
-  const Eigen::AngleAxisd increment(before.linear().transpose() * after.linear());
   SensorKinematics kinematics;
-  kinematics.rate_rad_s = increment.angle() * increment.axis() / (2.0 * h);
+  kinematics.rate_rad_s =
+      rotationVector(Eigen::Matrix3d(before.linear().transpose() * after.linear())) / (2.0 * h);
   kinematics.specificForce_m_s2 =
       now.linear().transpose() * (acceleration + Eigen::Vector3d(0.0, 0.0, kGravity_m_s2));
   return kinematics;

@@ -4,27 +4,19 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/common/units.h"
+
 namespace puttkin::validation {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxTimeMismatch_s = 1e-6;
 // Each sample adds a vector of length 1 + cos(tilt between the two frames' verticals) to the
 // heading sum: below this mean the heading is lost in cancellation (tilt beyond 120 deg).
 constexpr double kMinMeanHeadingWeight = 0.5;
 
-void checkShape(const Trajectory& trajectory, const char* what) {
-  const auto rows = static_cast<Eigen::Index>(trajectory.size());
-  if (trajectory.orientation.size() != trajectory.size() || trajectory.position_m.rows() != rows ||
-      trajectory.velocity_m_s.rows() != rows ||
-      !(trajectory.valid.empty() || trajectory.valid.size() == trajectory.size()))
-    throw std::invalid_argument(std::string("frame alignment: the ") + what +
-                                "'s containers disagree in size");
-}
-
 void checkCommonTimeBase(const SensorTrajectories& sensor) {
-  checkShape(sensor.estimate, "estimate");
-  checkShape(sensor.reference, "reference");
+  requireConsistentShape(sensor.estimate, "frame alignment: the estimate");
+  requireConsistentShape(sensor.reference, "frame alignment: the reference");
   if (sensor.estimate.size() != sensor.reference.size())
     throw std::invalid_argument(
         "frame alignment: the estimate and the reference have different sample counts");
@@ -132,7 +124,7 @@ FrameAlignment alignFrames(const Trajectory& estimate, const Trajectory& referen
 }
 
 Trajectory toLabFrame(const Trajectory& trajectory, const Eigen::Isometry3d& labFromNav) {
-  checkShape(trajectory, "trajectory");
+  requireConsistentShape(trajectory, "frame alignment: the trajectory");
   const Eigen::Matrix3d rotation = labFromNav.rotation();
   const Eigen::Quaterniond rotationQuaternion(rotation);
   Trajectory lab = trajectory;

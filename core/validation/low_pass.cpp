@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/common/units.h"
+
 namespace puttkin::validation {
 namespace {
 
@@ -35,7 +37,7 @@ struct Biquad {
 /// The Butterworth low-pass whose double pass is -3 dB at cutoff_hz, by the bilinear
 /// transform: a pass's |H|^2 = 1 / (1 + (tan(pi f / rate) / K)^4).
 Biquad designLowPass(double cutoff_hz, double rate_hz) {
-  const double k = std::tan(M_PI * cutoff_hz / rate_hz) / kDoublePassCorrection;
+  const double k = std::tan(kPi * cutoff_hz / rate_hz) / kDoublePassCorrection;
   const double k2 = k * k;
   const double norm = 1.0 / (1.0 + M_SQRT2 * k + k2);
   const double b0 = k2 * norm;

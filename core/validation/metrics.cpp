@@ -4,24 +4,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/common/units.h"
+
 namespace puttkin::validation {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kDegreesPerRadian = 180.0 / M_PI;
 // Two trajectories on one time base agree to rounding; a larger difference is a caller's
 // mistake (the reference not resampled, another trial).
 constexpr double kSameTime_s = 1e-6;
-
-void requireConsistent(const Trajectory& trajectory, const char* what) {
-  const auto n = static_cast<Eigen::Index>(trajectory.size());
-  if (trajectory.orientation.size() != trajectory.size() || trajectory.position_m.rows() != n ||
-      trajectory.velocity_m_s.rows() != n ||
-      (!trajectory.valid.empty() && trajectory.valid.size() != trajectory.size())) {
-    throw std::invalid_argument(std::string("metrics: the ") + what +
-                                "'s containers differ in size");
-  }
-}
 
 /// |a - b| of row `row`, NaN when either is not finite.
 double distance(const Eigen::MatrixX3d& a, const Eigen::MatrixX3d& b, Eigen::Index row) {
@@ -51,12 +42,12 @@ Rms rmsOf(const std::vector<double>& values, std::size_t begin, std::size_t end)
 }  // namespace
 
 double RmsErrors::orientation_deg() const {
-  return orientation_rad * kDegreesPerRadian;
+  return orientation_rad * kRadToDeg;
 }
 
 ErrorSeries errorSeries(const Trajectory& reference, const Trajectory& estimate) {
-  requireConsistent(reference, "reference");
-  requireConsistent(estimate, "estimate");
+  requireConsistentShape(reference, "metrics: the reference");
+  requireConsistentShape(estimate, "metrics: the estimate");
   if (reference.size() != estimate.size()) {
     throw std::invalid_argument("metrics: " + std::to_string(reference.size()) +
                                 " reference samples but " + std::to_string(estimate.size()) +

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/common/rotation.h"
+
 namespace puttkin::validation {
 namespace {
 
@@ -50,14 +52,9 @@ Eigen::Vector3d cubic(const std::vector<double>& time_s, const Support& support,
          (u3 - u2) * h * slopeB;
 }
 
-/// Rotation vector (rad) of a unit quaternion, the shorter way round.
-Eigen::Vector3d logarithm(Eigen::Quaterniond q) {
-  if (q.w() < 0) q.coeffs() = -q.coeffs();
-  const double sinHalf = q.vec().norm();
-  if (sinHalf < 1e-12) return 2.0 * q.vec();
-  return q.vec() * (2.0 * std::atan2(sinHalf, q.w()) / sinHalf);
-}
-
+// The orientation cubic's way back from the tangent space. Not rotation.h's
+// quaternionFromRotationVector: the two round differently in the last bit, which changes the
+// digits of every written error metric; this is the one the outputs were made with.
 Eigen::Quaterniond exponential(const Eigen::Vector3d& rotation_rad) {
   const double angle = rotation_rad.norm();
   if (angle < 1e-12)
@@ -68,12 +65,7 @@ Eigen::Quaterniond exponential(const Eigen::Vector3d& rotation_rad) {
 }
 
 void validate(const Trajectory& reference, const ResampleOptions& options) {
-  const auto n = static_cast<Eigen::Index>(reference.size());
-  if (reference.orientation.size() != reference.size() || reference.position_m.rows() != n ||
-      reference.velocity_m_s.rows() != n ||
-      (!reference.valid.empty() && reference.valid.size() != reference.size())) {
-    throw std::invalid_argument("resample: the reference's containers differ in size");
-  }
+  requireConsistentShape(reference, "resample: the reference");
   for (std::size_t j = 1; j < reference.size(); ++j) {
     if (!(reference.time_s[j] > reference.time_s[j - 1])) {
       throw std::invalid_argument("resample: reference times do not increase at sample " +
@@ -156,7 +148,7 @@ Trajectory resampleOntoImuClock(const Trajectory& reference, const std::vector<d
     const Eigen::Quaterniond& startOrientation = reference.orientation[support.a];
     resampled.orientation[k] =
         (startOrientation * exponential(at([&](std::size_t j) {
-           return logarithm(startOrientation.conjugate() * reference.orientation[j]);
+           return rotationVector(startOrientation.conjugate() * reference.orientation[j]);
          })))
             .normalized();
     resampled.valid[k] = true;

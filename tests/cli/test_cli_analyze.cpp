@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/units.h"
 #include "tests/cli/cli_runner.h"
 
 namespace {
@@ -106,7 +107,7 @@ TEST(CliAnalyze, WritesTheDocumentedSummaryAndTrajectories) {
       EXPECT_NEAR(norm, 1.0, 1e-9);
     }
   }
-  // Only the fused smoother estimates the head's mount (added to the summary in issue 7).
+  // Only the fused smoother estimates the head's mount (docs/ANALYSIS_OUTPUT.md).
   EXPECT_FALSE(summary["pipelines"]["proposed"].contains("mountCorrections"));
   const nlohmann::json& corrections = summary["pipelines"]["fused"]["mountCorrections"];
   ASSERT_EQ(corrections.size(), 1u);
@@ -219,7 +220,7 @@ TEST(CliBatch, WritesTheModelWithTheSessionsMountCorrection) {
   // what the correction changes, and only by the median.
   const Eigen::AngleAxisd turn(headRotation(session / "model.json").transpose() *
                                headRotation(model));
-  EXPECT_NEAR(turn.angle() * 180.0 / 3.14159265358979, median_deg.norm(), 1e-3);
+  EXPECT_NEAR(turn.angle() * puttkin::kRadToDeg, median_deg.norm(), 1e-3);
   EXPECT_GT(median_deg.norm(), 0.1);  // the simulated head sits off its model mount
 
   // Without the fused pipeline: refused before any work, nothing written.

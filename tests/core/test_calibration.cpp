@@ -1,3 +1,4 @@
+#include "core/common/units.h"
 #include "core/model/calibration.h"
 
 #include <gtest/gtest.h>
@@ -14,7 +15,6 @@
 namespace puttkin::model {
 namespace {
 
-constexpr double kRadiansPerDegree = M_PI / 180.0;
 constexpr std::size_t kFrames = 100;
 constexpr double kMarkerNoise_m = 0.0003;
 
@@ -28,7 +28,7 @@ PutterModel perturbed(const PutterModel& nominal, std::mt19937& random) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   PutterModel truth = nominal;
   for (const DhParameterRef& free : nominal.freeParameters()) {
-    const double step = isAngle(free.parameter) ? 1.0 * kRadiansPerDegree : 0.005;
+    const double step = isAngle(free.parameter) ? 1.0 * kDegToRad : 0.005;
     truth.rows[free.row].values[free.parameter] += step * unit(random);
   }
   return truth;
@@ -89,7 +89,7 @@ bool anyNoteContains(const CalibrationResult& result, const std::string& text) {
 }
 
 double rotationAngle_deg(const Eigen::Matrix3d& first, const Eigen::Matrix3d& second) {
-  return Eigen::AngleAxisd(first.transpose() * second).angle() / kRadiansPerDegree;
+  return Eigen::AngleAxisd(first.transpose() * second).angle() / kDegToRad;
 }
 
 std::string refusalOf(const PutterModel& model, const MarkerRecording& capture,

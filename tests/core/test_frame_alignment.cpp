@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/common/units.h"
 #include "core/model/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
 #include "core/validation/frame_alignment.h"
@@ -15,8 +16,6 @@
 
 namespace puttkin::validation {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 model::PutterModel nominalPutter() {
   return model::loadPutterModel(test::bundledPutterModelFile()).model;
@@ -103,7 +102,7 @@ TEST(FrameAlignment, ATiltErrorOfTheEstimateDoesNotBiasTheYaw) {
   const Eigen::Isometry3d labFromNav = yawAndShift(0.4, {0.1, 0.2, 0.0});
   Trajectory estimate = toLabFrame(reference, labFromNav.inverse());
   const Eigen::Quaterniond tilt(
-      Eigen::AngleAxisd(3.0 * kPi / 180.0, Eigen::Vector3d(1.0, 2.0, 0.0).normalized()));
+      Eigen::AngleAxisd(3.0 * kDegToRad, Eigen::Vector3d(1.0, 2.0, 0.0).normalized()));
   for (Eigen::Quaterniond& orientation : estimate.orientation) orientation = tilt * orientation;
 
   const FrameAlignment alignment = alignFrames(estimate, reference, firstStaticWindow(trial));

@@ -13,6 +13,7 @@
 #include <memory>
 #include <random>
 
+#include "core/common/units.h"
 #include "core/estimation/fused_smoother.h"
 #include "core/estimation/pipeline.h"
 #include "core/sim/stroke_simulator.h"
@@ -25,8 +26,6 @@ using test::bladePutter;
 using test::perfectRigidSettings;
 using test::runAndScore;
 using test::Scored;
-
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 TEST(FusedSmoother, PerfectSensorsRecoverTheTruth) {
   const estimation::PipelineSettings settings;
@@ -222,7 +221,7 @@ TEST(FusedSmoother, ResidualJacobiansMatchFiniteDifferences) {
   Eigen::Quaterniond current(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
   for (int k = 0; k < 3; ++k) {
     q.push_back({current.w(), current.x(), current.y(), current.z()});
-    current = current * fused::quaternionFromVector<double>(vector(2.0 * dt_s));
+    current = current * quaternionFromRotationVector<double>(vector(2.0 * dt_s));
   }
   Eigen::Vector3d a = vector(3.0), bias = vector(0.05), mount = vector(0.02), lever = vector(0.003),
                   axes = vector(0.002), p0 = vector(0.5), v0 = vector(1.0), a0 = vector(3.0),

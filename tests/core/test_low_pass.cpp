@@ -8,6 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/common/units.h"
 #include "core/validation/low_pass.h"
 
 namespace puttkin::validation {
@@ -19,7 +20,7 @@ constexpr double kRate_hz = 100.0;
 Eigen::VectorXd sine(Eigen::Index samples, double frequency_hz, double phase_rad = 0.0) {
   Eigen::VectorXd series(samples);
   for (Eigen::Index k = 0; k < samples; ++k) {
-    series[k] = std::sin(2.0 * M_PI * frequency_hz * static_cast<double>(k) / kRate_hz + phase_rad);
+    series[k] = std::sin(2.0 * kPi * frequency_hz * static_cast<double>(k) / kRate_hz + phase_rad);
   }
   return series;
 }
@@ -33,7 +34,7 @@ Fit fitSine(const Eigen::VectorXd& series, double frequency_hz, Eigen::Index fir
             Eigen::Index last) {
   Eigen::MatrixX2d basis(last - first, 2);
   for (Eigen::Index k = first; k < last; ++k) {
-    const double angle = 2.0 * M_PI * frequency_hz * static_cast<double>(k) / kRate_hz;
+    const double angle = 2.0 * kPi * frequency_hz * static_cast<double>(k) / kRate_hz;
     basis.row(k - first) << std::sin(angle), std::cos(angle);
   }
   const Eigen::Vector2d parts =
@@ -44,8 +45,8 @@ Fit fitSine(const Eigen::VectorXd& series, double frequency_hz, Eigen::Index fir
 // The double pass's gain as the header states it: 1 / (1 + (tan(pi f / rate) / K)^4) with
 // K = tan(pi fc / rate) / (sqrt(2) - 1)^(1/4), so 1 / sqrt(2) at the cutoff.
 double designedGain(double frequency_hz, double cutoff_hz) {
-  const double k = std::tan(M_PI * cutoff_hz / kRate_hz) / std::pow(std::sqrt(2.0) - 1.0, 0.25);
-  return 1.0 / (1.0 + std::pow(std::tan(M_PI * frequency_hz / kRate_hz) / k, 4.0));
+  const double k = std::tan(kPi * cutoff_hz / kRate_hz) / std::pow(std::sqrt(2.0) - 1.0, 0.25);
+  return 1.0 / (1.0 + std::pow(std::tan(kPi * frequency_hz / kRate_hz) / k, 4.0));
 }
 
 TEST(LowPassZeroPhase, IsMinus3DecibelsAtTheCutoffWithoutPhaseShift) {

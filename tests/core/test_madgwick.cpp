@@ -1,3 +1,4 @@
+#include "core/common/units.h"
 #include "core/estimation/madgwick.h"
 
 #include <ceres/jet.h>
@@ -19,13 +20,12 @@
 namespace puttkin::estimation {
 namespace {
 
-constexpr double kDegreesPerRadian = 180.0 / M_PI;
 constexpr double kGravity_m_s2 = 9.81;
 
 /// Rotation angle between two orientations, deg (q and -q are the same orientation).
 double angleBetween_deg(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   const Eigen::Quaterniond difference = a.conjugate() * b;
-  return 2.0 * std::atan2(difference.vec().norm(), std::abs(difference.w())) * kDegreesPerRadian;
+  return 2.0 * std::atan2(difference.vec().norm(), std::abs(difference.w())) * kRadToDeg;
 }
 
 /// Specific force at rest in the sensor frame of `sensorToWorld`.
@@ -129,14 +129,14 @@ constexpr std::size_t kSamples = 1001;  // 10 s at 100 Hz
 struct SineRate {
   double offset_rad_s, amplitude_rad_s, frequency_hz, phase_rad;
   double at(double t_s) const {
-    return offset_rad_s + amplitude_rad_s * std::sin(2.0 * M_PI * frequency_hz * t_s + phase_rad);
+    return offset_rad_s + amplitude_rad_s * std::sin(2.0 * kPi * frequency_hz * t_s + phase_rad);
   }
   /// Mean over [t - period/2, t + period/2]: the sine shrinks by sinc(pi f period).
   double intervalMean(double t_s, double period_s) const {
-    const double halfAngle = M_PI * frequency_hz * period_s;
+    const double halfAngle = kPi * frequency_hz * period_s;
     const double shrink = halfAngle == 0.0 ? 1.0 : std::sin(halfAngle) / halfAngle;
     return offset_rad_s +
-           amplitude_rad_s * shrink * std::sin(2.0 * M_PI * frequency_hz * t_s + phase_rad);
+           amplitude_rad_s * shrink * std::sin(2.0 * kPi * frequency_hz * t_s + phase_rad);
   }
 };
 using BodyRate = std::array<SineRate, 3>;

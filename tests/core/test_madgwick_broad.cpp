@@ -20,13 +20,12 @@
 #include <string>
 #include <vector>
 
+#include "core/common/units.h"
 #include "core/estimation/madgwick.h"
 #include "tests/test_support.h"
 
 namespace puttkin::estimation {
 namespace {
-
-constexpr double kDegreesPerRadian = 180.0 / M_PI;
 
 /// Closes an HDF5 handle when it goes out of scope.
 class Hdf5Handle {
@@ -125,7 +124,7 @@ double inclinationRmse_deg(const std::vector<Eigen::Quaterniond>& estimate,
     sumOfSquares += inclination_rad * inclination_rad;
     ++count;
   }
-  return std::sqrt(sumOfSquares / static_cast<double>(count)) * kDegreesPerRadian;
+  return std::sqrt(sumOfSquares / static_cast<double>(count)) * kRadToDeg;
 }
 
 /// The reference's settings (README): x-io update (LatestSample), native rate, initial tilt

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <limits>
 
+#include "core/common/units.h"
 #include "core/model/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
 #include "core/validation/marker_reference.h"
@@ -18,7 +19,6 @@ namespace puttkin::validation {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 model::PutterModel nominalPutter() {
   return model::loadPutterModel(test::bundledPutterModelFile()).model;

@@ -1,3 +1,4 @@
+#include "core/common/units.h"
 #include "core/model/putter_model.h"
 
 #include <ceres/jet.h>
@@ -11,9 +12,6 @@
 
 namespace puttkin::model {
 namespace {
-
-constexpr double kPi = M_PI;
-constexpr double kRadiansPerDegree = kPi / 180.0;
 
 PutterModel bladePutter() {
   return loadPutterModel(test::bundledPutterModelFile()).model;
@@ -39,7 +37,7 @@ PutterPose generalPose(const PutterModel& model) {
 }
 
 double angleBetweenLines_deg(const Eigen::Vector3d& first, const Eigen::Vector3d& second) {
-  return std::acos(std::abs(first.normalized().dot(second.normalized()))) / kRadiansPerDegree;
+  return std::acos(std::abs(first.normalized().dot(second.normalized()))) / kDegToRad;
 }
 
 TEST(DhTransform, EveryRowIsTheMatrixOfThesisEquation31) {

@@ -1,3 +1,4 @@
+#include "core/common/units.h"
 #include "core/model/putter_model_json.h"
 
 #include <gtest/gtest.h>
@@ -59,7 +60,7 @@ void expectSameModel(const PutterModel& actual, const PutterModel& expected) {
 TEST(PutterModelJson, ReadsDegreesAndMetresIntoSiUnits) {
   const PutterModel model = loadPutterModel(kBladePutterFile).model;
   EXPECT_EQ(model.name, "blade putter (nominal, hand-measured)");
-  EXPECT_NEAR(model.rows[4].values.alpha_rad, 20.0 * M_PI / 180.0, 1e-15);
+  EXPECT_NEAR(model.rows[4].values.alpha_rad, 20.0 * kDegToRad, 1e-15);
   EXPECT_NEAR(model.rows[4].values.d_m, -0.520, 1e-15);
   EXPECT_TRUE(model.rows[0].revolute);
   EXPECT_FALSE(model.rows[3].revolute) << "revolute defaults to false";
@@ -125,7 +126,7 @@ TEST(PutterModelJson, HandWrittenRotationsAreMadeExact) {
   const Eigen::Matrix3d rotation =
       parsePutterModel(edited.dump()).model.sensors[1].rotationSensorToLink;
   EXPECT_TRUE((rotation.transpose() * rotation).isApprox(Eigen::Matrix3d::Identity(), 1e-14));
-  EXPECT_NEAR(rotation(0, 0), std::cos(20.0 * M_PI / 180.0), 1e-4);
+  EXPECT_NEAR(rotation(0, 0), std::cos(20.0 * kDegToRad), 1e-4);
 }
 
 struct MalformedCase {

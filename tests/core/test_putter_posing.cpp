@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/common/units.h"
 #include "core/model/putter_model_json.h"
 #include "tests/test_support.h"
 
@@ -33,7 +34,7 @@ Trajectory twoSamples() {
   trajectory.time_s = {1.0, 2.0};
   trajectory.orientation = {
       Eigen::Quaterniond::Identity(),
-      Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()))};
+      Eigen::Quaterniond(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ()))};
   trajectory.position_m.resize(2, 3);
   trajectory.position_m << 0, 0, 0,  //
       2, 0, 0;
@@ -71,14 +72,14 @@ TEST(PutterPosing, HalfwayBetweenTwoSamplesIsSlerpAndLinear) {
   const Eigen::Isometry3d pose = sensorPoseAt(twoSamples(), 1.5);
   EXPECT_LT((pose.translation() - Eigen::Vector3d(1, 0, 0)).norm(), 1e-12);
   const Eigen::Matrix3d expected =
-      Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      Eigen::AngleAxisd(kPi / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   EXPECT_LT(angleBetween_rad(pose.linear(), expected), 1e-12);
 
   const Eigen::Isometry3d quarter = sensorPoseAt(twoSamples(), 1.25);
   EXPECT_LT((quarter.translation() - Eigen::Vector3d(0.5, 0, 0)).norm(), 1e-12);
   EXPECT_LT(
       angleBetween_rad(quarter.linear(),
-                       Eigen::AngleAxisd(M_PI / 8, Eigen::Vector3d::UnitZ()).toRotationMatrix()),
+                       Eigen::AngleAxisd(kPi / 8, Eigen::Vector3d::UnitZ()).toRotationMatrix()),
       1e-12);
 }
 
@@ -88,7 +89,7 @@ TEST(PutterPosing, OrientationTakesTheShorterArcWhenTheSignFlips) {
   const Eigen::Isometry3d pose = sensorPoseAt(trajectory, 1.5);
   EXPECT_LT(
       angleBetween_rad(pose.linear(),
-                       Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix()),
+                       Eigen::AngleAxisd(kPi / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix()),
       1e-12);
 }
 
@@ -100,7 +101,7 @@ TEST(PutterPosing, TimesOutsideTheTrajectoryClampToItsEnds) {
   EXPECT_LT((late.translation() - Eigen::Vector3d(2, 0, 0)).norm(), 1e-15);
   EXPECT_LT(
       angleBetween_rad(late.linear(),
-                       Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix()),
+                       Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix()),
       1e-12);
 }
 
@@ -154,7 +155,7 @@ TEST(PutterPosing, EmptyOrAllInvalidTrajectoriesThrow) {
 TEST(PutterPosing, MainHorizontalDirectionFollowsTheStroke) {
   // A stroke along 30 deg in x-y: back 0.2 m, then through 0.4 m, with some sideways wobble and
   // an up and down that must not matter.
-  const Eigen::Vector2d along(std::cos(M_PI / 6), std::sin(M_PI / 6));
+  const Eigen::Vector2d along(std::cos(kPi / 6), std::sin(kPi / 6));
   const Eigen::Vector2d across(-along.y(), along.x());
   const int count = 201;
   Eigen::MatrixX3d positions_m(count, 3);

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <limits>
 
+#include "core/common/units.h"
 #include "core/model/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
 #include "core/validation/marker_reference.h"
@@ -19,8 +20,7 @@ namespace puttkin::validation {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kRadToDeg = 180.0 / M_PI;
-constexpr double kTwoPi = 2.0 * M_PI;
+constexpr double kTwoPi = 2.0 * kPi;
 
 // A smooth motion of swing-like size and speed (0.3 m, 1.5 m/s, 3.5 rad/s peak).
 Eigen::Vector3d position_m(double t) {

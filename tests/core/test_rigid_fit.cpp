@@ -9,6 +9,7 @@
 #include <limits>
 #include <random>
 
+#include "core/common/units.h"
 #include "core/io/file_format.h"
 #include "core/validation/rigid_fit.h"
 #include "tests/test_support.h"
@@ -17,7 +18,6 @@ namespace puttkin::validation {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 Eigen::Isometry3d knownPose() {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();

@@ -3,6 +3,7 @@
 // sensors, Jets agreeing with doubles and with finite differences, and two Madgwick runs
 // put into one navigation frame.
 
+#include "core/common/units.h"
 #include "core/estimation/strapdown.h"
 
 #include <ceres/jet.h>
@@ -20,8 +21,6 @@
 
 namespace puttkin::estimation {
 namespace {
-
-constexpr double kDegreesPerRadian = 180.0 / M_PI;
 
 const model::PutterModel& nominalPutter() {
   static const model::PutterModel putter =
@@ -46,7 +45,7 @@ sim::SimulatedTrial perfectTrial(std::uint64_t seed) {
 /// Rotation angle between two orientations, deg (q and -q are the same orientation).
 double angleBetween_deg(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   const Eigen::Quaterniond difference = a.conjugate() * b;
-  return 2.0 * std::atan2(difference.vec().norm(), std::abs(difference.w())) * kDegreesPerRadian;
+  return 2.0 * std::atan2(difference.vec().norm(), std::abs(difference.w())) * kRadToDeg;
 }
 
 Eigen::Quaterniond yaw(double angle_rad) {
@@ -237,7 +236,7 @@ TEST(HeadingTie, UndoesAKnownYawExactly) {
     EXPECT_LT(angleBetween_deg(correction, yaw(-headYaw_rad)), 1e-9) << headYaw_rad;
   }
   // Tilts a half turn apart define no heading.
-  const Eigen::Quaterniond upsideDown(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  const Eigen::Quaterniond upsideDown(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()));
   EXPECT_THROW(headHeadingCorrection(Eigen::Quaterniond::Identity(), upsideDown,
                                      Eigen::Matrix3d::Identity()),
                std::invalid_argument);

@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 
+#include "core/common/units.h"
 #include "core/model/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
 #include "tests/test_support.h"
@@ -21,8 +22,6 @@
 namespace puttkin::analysis {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 constexpr double kPeriod_s = 0.01;  // the simulator's default 100 Hz
 
 const model::PutterModel& putter() {
@@ -50,8 +49,8 @@ sim::StrokeProfile openInToOutPutt() {
   profile.backswing_s = 0.66;
   profile.tempoRatio = 2.0;
   profile.impactHeadSpeed_m_s = 1.2;
-  profile.faceAtImpact_rad = 1.5 * kDeg;
-  profile.pathAngle_rad = 2.0 * kDeg;
+  profile.faceAtImpact_rad = 1.5 * kDegToRad;
+  profile.pathAngle_rad = 2.0 * kDegToRad;
   return profile;
 }
 
@@ -150,11 +149,12 @@ struct Tolerances {
 };
 
 /// Perfect sensors, no tremor, no sway, the contact at a sample's time: what is left is the
-/// metrics' own error. Every time within one sample (issue 6); 300 seeds: 7.7 ms at worst.
-constexpr Tolerances kExact{kPeriod_s, kPeriod_s, 0.005, 0.1 * kDeg, 0.1 * kDeg};
+/// metrics' own error. Every time within one sample; 300 seeds: 7.7 ms at worst
+/// (docs/STROKE_METRICS.md, "Accuracy on simulated strokes").
+constexpr Tolerances kExact{kPeriod_s, kPeriod_s, 0.005, 0.1 * kDegToRad, 0.1 * kDegToRad};
 /// Perfect sensors with the simulator's hand tremor and body sway, the contact anywhere within
 /// its sample's interval.
-constexpr Tolerances kRealistic{0.02, 0.04, 0.025, 0.3 * kDeg, 0.6 * kDeg};
+constexpr Tolerances kRealistic{0.02, 0.04, 0.025, 0.3 * kDegToRad, 0.6 * kDegToRad};
 
 /// The largest error of each kind over the trials checked.
 struct Worst {
@@ -162,9 +162,10 @@ struct Worst {
          top_rad = 0;
   void print(const char* what) const {
     std::cout << what << ": worst time " << time_s * 1000 << " ms, tempo " << tempo << ", length "
-              << length_m * 1000 << " mm, speed " << speed * 100 << " %, path " << path_rad / kDeg
-              << " deg, face " << face_rad / kDeg << " deg, rise/loft/lie/lean " << angle_rad / kDeg
-              << " deg, face at top " << top_rad / kDeg << " deg\n";
+              << length_m * 1000 << " mm, speed " << speed * 100 << " %, path "
+              << path_rad / kDegToRad << " deg, face " << face_rad / kDegToRad
+              << " deg, rise/loft/lie/lean " << angle_rad / kDegToRad << " deg, face at top "
+              << top_rad / kDegToRad << " deg\n";
   }
 };
 
@@ -242,7 +243,7 @@ void checkAgainstTruth(const StrokeMetrics& metrics, const sim::TrialTruth& trut
   EXPECT_LE(track(worst.angle_rad, metrics.shaftLeanChange_rad), tolerance.angle_rad);
   const Eigen::Vector3d shaft = view.shaftAtAddress();
   EXPECT_NEAR(metrics.shaftLeanAddress_rad, std::atan2(shaft.dot(view.target()), shaft.z()),
-              0.01 * kDeg);
+              0.01 * kDegToRad);
 
   // At the top: swung back about the pendulum axis, the face turned open about the shaft.
   const double back_rad = view.backswingAngle_rad();
@@ -300,9 +301,9 @@ TEST(StrokeMetrics, OpenInToOutPuttFromTheTruth) {
   checkAgainstTruth(metrics, exact.truth, kExact, worst);
   // About the vertical the face is about cos(shaft from the vertical) of its turn about the
   // shaft: less than the profile's 1.5 deg.
-  EXPECT_NEAR(metrics.faceAngleImpact_rad, 1.5 * kDeg, 0.12 * kDeg);
-  EXPECT_LT(metrics.faceAngleImpact_rad, 1.5 * kDeg);
-  EXPECT_NEAR(metrics.pathAngle_rad, 2.0 * kDeg, 0.01 * kDeg);
+  EXPECT_NEAR(metrics.faceAngleImpact_rad, 1.5 * kDegToRad, 0.12 * kDegToRad);
+  EXPECT_LT(metrics.faceAngleImpact_rad, 1.5 * kDegToRad);
+  EXPECT_NEAR(metrics.pathAngle_rad, 2.0 * kDegToRad, 0.01 * kDegToRad);
   EXPECT_NEAR(metrics.faceToPath_rad, metrics.faceAngleImpact_rad - metrics.pathAngle_rad, 1e-15);
   worst.print("open in-to-out putt, exact");
 
@@ -494,7 +495,7 @@ TEST(StrokeMetrics, StatisticsOverTrials) {
       EXPECT_NEAR(summary[i].standardDeviation, 0.2, 1e-12);
     } else if (field.member == &StrokeMetrics::faceAngleImpact_rad) {
       EXPECT_NEAR(summary[i].max, 0.02, 1e-15);
-      EXPECT_NEAR(field.display(trials[2]), 0.02 / kDeg, 1e-12);
+      EXPECT_NEAR(field.display(trials[2]), 0.02 / kDegToRad, 1e-12);
     } else {
       EXPECT_EQ(summary[i].count, 0u) << field.column;
     }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/units.h"
 #include "core/io/c3d_writer.h"
 #include "core/io/file_format.h"
 #include "core/io/imu_writers.h"
@@ -18,8 +19,6 @@
 
 namespace puttkin::sim {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 model::PutterModel nominalPutter() {
   return model::loadPutterModel(test::bundledPutterModelFile()).model;

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/common/units.h"
 #include "core/model/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
 #include "core/validation/marker_reference.h"
@@ -20,8 +21,6 @@
 namespace puttkin::validation {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
 // Orientation noise of the marker reference, per axis and frame, white from frame to frame:
 // 0.01 deg, a fit over markers spread along the whole shaft (0.3 mm noise over about 0.5 m).
 // The reference differentiates it over neighbouring frames (marker_reference.h), which

@@ -14,6 +14,7 @@
 #include <iostream>
 #include <string>
 
+#include "core/common/units.h"
 #include "core/model/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
 #include "tests/test_support.h"
@@ -48,11 +49,11 @@ TEST(TrialMetrics, TheReferenceMetricsAgreeWithTheTruth) {
     const StrokeMetrics truth =
         computeStrokeMetrics(putter(), analysis.input.phases, test::truthTrajectories(trial.truth));
     const StrokeMetrics& reference = *metrics.reference->metrics;
-    const double deg = 180.0 / 3.14159265358979323846;
-    worstFace_deg = std::max(
-        worstFace_deg, std::abs(reference.faceAngleImpact_rad - truth.faceAngleImpact_rad) * deg);
-    worstPath_deg =
-        std::max(worstPath_deg, std::abs(reference.pathAngle_rad - truth.pathAngle_rad) * deg);
+    worstFace_deg =
+        std::max(worstFace_deg,
+                 std::abs(reference.faceAngleImpact_rad - truth.faceAngleImpact_rad) * kRadToDeg);
+    worstPath_deg = std::max(worstPath_deg,
+                             std::abs(reference.pathAngle_rad - truth.pathAngle_rad) * kRadToDeg);
     worstLength_mm = std::max(
         worstLength_mm, 1000.0 * std::abs(reference.backswingLength_m - truth.backswingLength_m));
     worstSpeed = std::max(

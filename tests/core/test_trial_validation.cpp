@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/common/units.h"
 #include "core/estimation/phase_segmentation.h"
 #include "core/model/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
@@ -19,9 +20,6 @@
 
 namespace puttkin::validation {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRadToDeg = 180.0 / kPi;
 
 const model::PutterModel& nominalPutter() {
   static const model::PutterModel putter =

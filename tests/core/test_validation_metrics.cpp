@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/common/units.h"
 #include "core/validation/metrics.h"
 #include "tests/test_support.h"
 
@@ -67,7 +68,7 @@ TEST(ValidationMetrics, RmsOverTheWindowAndTheWholeTrial) {
   const ValidationMetrics metrics = validationMetrics(data.reference, data.estimate, 0, 2);
   // Window [0, 2): samples 0 and 1.
   EXPECT_NEAR(metrics.window.orientation_rad, std::sqrt((0.01 + 0.04) / 2), 1e-12);
-  EXPECT_NEAR(metrics.window.orientation_deg(), std::sqrt((0.01 + 0.04) / 2) * 180.0 / M_PI, 1e-10);
+  EXPECT_NEAR(metrics.window.orientation_deg(), std::sqrt((0.01 + 0.04) / 2) * kRadToDeg, 1e-10);
   EXPECT_NEAR(metrics.window.position_m, std::sqrt((0.09 + 0.16) / 2), 1e-12);
   EXPECT_NEAR(metrics.window.velocity_m_s, 0.1, 1e-12);
   EXPECT_EQ(metrics.window.orientationSamples, 2u);

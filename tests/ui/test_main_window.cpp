@@ -26,6 +26,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/units.h"
 #include "core/io/session_file.h"
 #include "ui/mainwindow/main_window.h"
 #include "ui/plots/chart_view.h"
@@ -100,7 +101,7 @@ Eigen::Quaterniond headMount(MainWindow& window) {
 }
 
 double angleBetween_deg(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
-  return a.angularDistance(b) * 180.0 / 3.14159265358979323846;
+  return a.angularDistance(b) * puttkin::kRadToDeg;
 }
 
 /// A shown main window with the sample session open, errors not modal.

@@ -23,6 +23,7 @@
 #include <set>
 
 #include "core/analysis/trial_series.h"
+#include "core/common/units.h"
 #include "ui/plots/chart_view.h"
 
 QT_CHARTS_USE_NAMESPACE
@@ -62,7 +63,6 @@ struct TrialPlots::Cache {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kDegreesPerRadian = 180.0 / M_PI;
 
 const QString kPositionTab = QStringLiteral("Position");
 const QString kHeightTab = QStringLiteral("Height");
@@ -530,7 +530,7 @@ void TrialPlots::showSensor() {
     for (const Shown& entry : shown) {
       if (!entry.errors) continue;
       std::vector<double> error_deg(entry.errors->orientation_rad);
-      for (double& value : error_deg) value *= kDegreesPerRadian;
+      for (double& value : error_deg) value *= kRadToDeg;
       content.curves.push_back(Curve{entry.name, entry.colour, Qt::SolidLine,
                                      pointsOf(entry.trajectory->time_s, error_deg), true});
     }
@@ -667,7 +667,7 @@ void TrialPlots::setSignalContents(const ImuRecording& imu) {
                                    false});
     setContent(view, std::move(content));
   };
-  drawOne(gyroView_, imu.gyro_rad_s, kDegreesPerRadian, imu.hasGyro);
+  drawOne(gyroView_, imu.gyro_rad_s, kRadToDeg, imu.hasGyro);
   drawOne(accView_, imu.acc_m_s2, 1.0, imu.hasAcc);
 }
 
