@@ -1,5 +1,5 @@
 #pragma once
-// What a coach reads from one putting stroke (METHOD.md section 10; docs/STROKE_METRICS.md):
+// What a coach reads from one putting stroke (docs/STROKE_METRICS.md):
 // the times and tempo, the lengths, the head's speed and direction at impact, the face, loft,
 // lie and shaft lean changes from address, and the consistency of each over a session's
 // trials. Computed from the trajectories of the two IMUs (an estimate in the navigation

@@ -1,8 +1,8 @@
 #pragma once
 // One IMU's estimate for given parameters: the Madgwick filter over the recording from the
-// first static window on, then strapdown navigation (METHOD sections 4 and 5). Every pipeline
-// is this pass with different parameters; the optimisers run it with T = ceres::Jet to get
-// exact derivatives with respect to the parameters.
+// first static window on, then strapdown navigation (docs/PIPELINES.md, "Common steps").
+// Every pipeline is this pass with different parameters; the optimisers run it with
+// T = ceres::Jet to get exact derivatives with respect to the parameters.
 //
 // The filter starts at the first sample of the static window before the swing, from the tilt
 // of the window's mean bias-corrected specific force (yaw 0); samples before it (a recording
@@ -25,8 +25,8 @@
 
 namespace puttkin::estimation {
 
-/// The parameters of one IMU (thesis section 3.3.2): the filter gain and the two biases,
-/// sensor frame.
+/// The parameters of one IMU (docs/PIPELINES.md, "The pipelines"): the filter gain and the two
+/// biases, sensor frame.
 template <typename T>
 struct SensorParameters {
   T beta_rad_s = T(0.1);

@@ -1,6 +1,6 @@
 #pragma once
-// The error model of a simulated IMU, after the Xsens MTw datasheet (METHOD.md section 2),
-// and its application to perfect (interval-mean) sensor outputs.
+// The error model of a simulated IMU, after the Xsens MTw datasheet (docs/SIMULATOR.md,
+// "Sensors"), and its application to perfect (interval-mean) sensor outputs.
 
 #include <Eigen/Core>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Alignment of an estimate's navigation frame to the lab (the marker system's frame) before
-// comparing them (METHOD.md section 7). Without a magnetometer the estimate's heading is
+// comparing them (docs/VALIDATION.md). Without a magnetometer the estimate's heading is
 // arbitrary and its position starts at 0, so the two frames differ by a rotation about the
 // vertical and a translation. Both are fixed from the FIRST STATIC WINDOW ONLY: fitting them
 // over the stroke would absorb the very drift the validation is meant to measure.

@@ -1,6 +1,6 @@
 #pragma once
 // The reference pose of each IMU from the marker recording (stereophotogrammetry, SP) and
-// the calibrated putter model (METHOD.md section 7): per frame, a rigid fit (rigid_fit.h) of
+// the calibrated putter model (docs/VALIDATION.md): per frame, a rigid fit (rigid_fit.h) of
 // the model's markers to the measured ones, and the sensor's pose in the fitted body.
 //
 // Markers are matched by name after the last ':' of the recording's names ("Putter:heel" ->
@@ -75,8 +75,7 @@ struct SensorReference {
   ///   so this is the sensor's own |w| without relying on the calibration of the links between
   ///   the markers and the sensor (only on the model's marker positions, whose fixed error is
   ///   a constant rotation of the fit that cancels in R[j-h]^T R[j+h]). Its many, widely spread
-  ///   markers make it less noisy than a plate: at 0.3 mm marker noise 0.12 deg RMS against a
-  ///   plate's 0.31-0.45 deg (tests/core/test_marker_reference.cpp).
+  ///   markers make it less noisy than a plate (measured: docs/VALIDATION.md).
   /// - else the plate, when both ends were fitted to the plate.
   /// - else NaN: a plate and a whole-putter orientation differ by the model's calibration
   ///   error, which a difference of the two would turn into a speed. NaN also within h frames

@@ -1,9 +1,9 @@
 #pragma once
-// Errors of an estimate against the reference (METHOD.md section 7): the orientation error
+// Errors of an estimate against the reference (docs/VALIDATION.md): the orientation error
 // angle of R_ref^T R_est, the position distance |p_ref - p_est| and the velocity distance
 // |v_ref - v_est|, per sample and as RMS over a window (the swing phase) and over the whole
 // trial. Both trajectories must be on one time base (the reference resampled onto the IMU
-// clock, resample.h) and in one frame (the estimate aligned, alignment.h). SI inside (rad,
+// clock, resample.h) and in one frame (the estimate aligned, frame_alignment.h). SI inside (rad,
 // m, m/s); orientation_deg() for reports. Pure functions, safe on any thread.
 
 #include <cstddef>

@@ -1,5 +1,5 @@
 #pragma once
-// Time synchronisation of an IMU recording with the marker system (SP, METHOD.md section 7):
+// Time synchronisation of an IMU recording with the marker system (SP, docs/VALIDATION.md):
 // the two are started and stopped separately, so their clocks differ by an unknown offset.
 // It is found by cross-correlating the IMU's gyro speed |w| with the SP's angular speed (from
 // the reference orientations, marker_reference.h).
@@ -13,18 +13,12 @@
 // are scanned on a grid of one IMU sample period, then the best is refined on the continuous
 // correlation by golden-section search. The IMU signal is interpolated with a cubic
 // (Catmull-Rom) interpolant: linear interpolation smooths the signal between samples, which
-// lowers the correlation off the sample grid and snaps the peak to whole samples (METHOD.md
-// section 11).
+// lowers the correlation off the sample grid and snaps the peak to whole samples.
 //
 // Noise. The SP speed is differentiated orientation noise plus the motion, and the norm folds
 // that noise into the stroke's frequencies, where no later filter can take it out: give this a
-// speed from low-noise orientations. On simulated putts (tests/core/test_time_sync.cpp),
-// neighbouring-frame differences of orientations with 0.01 deg noise per axis keep the offset
-// within 1.7 ms (100 and 200 Hz SP); 0.02 deg costs up to 3 ms; 0.3 deg (a 4-marker plate fit)
-// loses the stroke altogether. Differencing over a wider baseline, or filtering the
-// orientations first, is the remedy: prepareReference() (trial_validation.h) differences the
-// whole-putter fit (0.12 deg) over 0.1 s, within 2.1 ms on 100 simulated trials with 0.3 mm
-// marker noise (tests/core/test_trial_validation.cpp).
+// speed from low-noise orientations, differenced over a baseline as prepareReference()
+// (trial_validation.h) does. What noise and baseline cost: docs/VALIDATION.md.
 //
 // Pure functions, safe on any thread.
 

@@ -1,5 +1,5 @@
 #pragma once
-// Validation of one trial's estimates against the marker system (METHOD section 7), end to
+// Validation of one trial's estimates against the marker system (docs/VALIDATION.md), end to
 // end: the reference pose of every IMU from the markers, the IMU-to-SP clock offset, the
 // reference resampled onto the IMU clock, and for each pipeline the lab alignment from the
 // first static window and the RMS errors over the swing and the whole trial.
@@ -12,9 +12,7 @@
 // noisy plate fallback, a clipped or ringing IMU, a gap) into the good one and lose every
 // frame where one sensor is unknown (and all of them with one IMU missing). When both sensors
 // are on the rigid putter their SP speeds are the same whole-putter speed (marker_reference.h)
-// and the candidates differ only by IMU noise, so little is lost: on 100 simulated trials
-// (defaults) the worst error was 2.1 ms (median 0.26 ms) this way and 1.9 ms (median 0.22 ms)
-// with the root mean square of the sensors' speeds.
+// and the candidates differ only by IMU noise, so little is lost (measured: docs/VALIDATION.md).
 //
 // Validation consumes estimation results (trajectories, phases); estimation never reads
 // this. Pure functions, safe on any thread.
@@ -45,13 +43,9 @@ struct ValidationSettings {
   /// the frames this far apart (half before, half after) over its duration
   /// (angularSpeed_rad_s(), marker_reference.h). Wider than one frame because a 4-marker plate
   /// fit's orientation noise, differentiated frame to frame, drowns the stroke (time_sync.h).
-  /// Default 0.1: on 100 simulated trials (0.3 mm marker noise, whole-putter speed, 100 Hz SP)
-  /// the worst sync error was 3.0 ms at 0.06 s, 2.9 ms at 0.08 s, 2.1 ms at 0.1 s (median
-  /// 0.26 ms) and 2.6 ms at 0.12 s; 0.04 s left 8 of 100 beyond 2.5 ms (up to 6.5 ms). At a
-  /// 200 Hz SP 0.1 s gives 1.7 ms at worst (60 trials). The stroke's speed changes over tenths
-  /// of a second, so 0.1 s smooths it little, and symmetrically (no shift). With plate speeds
-  /// only (the whole-putter fit refused, e.g. an uncalibrated model) 0.1 s still leaves about
-  /// 1 trial in 7 beyond 2.5 ms (up to 6 ms): calibrate the model first.
+  /// Default 0.1, the best of 0.04-0.12 s on simulated trials (docs/VALIDATION.md); the
+  /// stroke's speed changes over tenths of a second, so 0.1 s smooths it little, and
+  /// symmetrically (no shift).
   double syncSpeedBaseline_s = 0.1;
 };
 

@@ -1,4 +1,5 @@
-// Reader throughput on generated files. Target (issue 2): 100,000 IMU rows in < 0.2 s.
+// Reader throughput on generated files. Target (docs/FILE_FORMATS.md, "Speed"): 100,000 IMU
+// rows in < 0.2 s.
 // Run: build/release/tests/bench/puttkin_bench_readers --benchmark_repetitions=5
 
 #include <benchmark/benchmark.h>

@@ -1,5 +1,5 @@
-// The malformed-input table of the foundation issue, through the same entry point the CLI
-// and the workstation use (format detection, then the reader). Each case must end in a
+// The malformed-input table (docs/FILE_FORMATS.md, "Robustness"), through the same entry point the
+// CLI and the workstation use (format detection, then the reader). Each case must end in a
 // ReadError naming the file, the line (text) or byte offset (C3D), and a plain reason, or,
 // for the benign variants (BOM, CRLF), in the same numbers as the clean file.
 
