@@ -9,7 +9,9 @@
 
 namespace puttkin::sim {
 
-/// Error magnitudes of one IMU type (1-sigma unless stated). SI units.
+/// Error magnitudes of one IMU type (1-sigma unless stated). SI units. The degree conversions
+/// keep their 15-digit pi: kDegToRad (units.h) differs in the last bit and would change every
+/// simulated session.
 struct ImuErrorModel {
   double gyroNoiseDensity_rad_s_rtHz = 0.01 * 3.14159265358979 / 180.0;  ///< 0.01 deg/s/rtHz
   double accNoiseDensity_m_s2_rtHz = 200e-6 * 9.80665;                   ///< 200 ug/rtHz

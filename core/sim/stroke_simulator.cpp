@@ -180,8 +180,8 @@ SimulatedTrial simulateTrial(const model::PutterModel& putter,
   const StrokeMotion motion(truth.profile, random());
   truth.phases = motion.phases();
   truth.truthRate_hz = settings.truthRate_hz;
-  const Placement placement =
-      placeAtAddress(putter, truth.profile, uniform(random, 0.0, 4.0) * kPi / 180.0);
+  const Placement placement = placeAtAddress(
+      putter, truth.profile, uniform(random, 0.0, 4.0) * kPi / 180.0);  // as in stroke_motion.cpp
   if (settings.randomMatPlacement) truth.labFromMat = randomLabFromMat(random);
 
   const double dt = 1.0 / settings.imuRate_hz;
