@@ -1,126 +1,215 @@
-# puttkin_core: the Qt-free heart of Puttkin. Links only Eigen, Ceres, NLopt and json;
-# no Qt or VTK type may appear in its headers (docs/ARCHITECTURE.md).
-add_library(puttkin_core STATIC
-  analysis/session_analysis.cpp
-  analysis/session_analysis.h
-  analysis/session_table.cpp
-  analysis/session_table.h
-  analysis/session_report.cpp
-  analysis/session_report.h
-  analysis/stroke_metrics.cpp
-  analysis/stroke_metrics.h
-  analysis/trial_analysis.cpp
-  analysis/trial_analysis.h
-  analysis/trial_files.cpp
-  analysis/trial_files.h
-  analysis/trial_metrics.cpp
-  analysis/trial_metrics.h
-  analysis/trial_series.cpp
-  analysis/trial_series.h
-  data/imu_recording.h
-  data/marker_recording.h
-  data/provenance.h
-  data/recordings.cpp
-  estimation/fused_smoother.cpp
-  estimation/fused_smoother.h
-  estimation/madgwick.cpp
-  estimation/madgwick.h
-  common/resources.cpp
-  common/resources.h
-  common/rotation.h
-  common/run_control.h
-  common/statistics.h
-  common/units.h
-  estimation/phase_segmentation.cpp
-  estimation/phase_segmentation.h
-  estimation/pipeline.cpp
-  estimation/pipeline.h
-  estimation/pipeline_settings.cpp
-  estimation/pipeline_settings.h
-  estimation/sensor_pass.h
-  estimation/sqp_optimiser.cpp
-  estimation/sqp_optimiser.h
-  estimation/strapdown.cpp
-  estimation/strapdown.h
-  estimation/stroke_problem.cpp
-  estimation/stroke_problem.h
-  io/analysis_writer.cpp
-  io/analysis_writer.h
-  io/atomic_file.cpp
-  io/atomic_file.h
-  io/c3d_format.h
-  io/c3d_reader.cpp
-  io/c3d_writer.cpp
-  io/c3d_writer.h
-  io/csv_table_writer.cpp
-  io/csv_table_writer.h
-  io/file_format.cpp
-  io/file_format.h
-  io/imu_readers.h
-  io/imu_timebase.cpp
-  io/imu_timebase.h
-  io/imu_writers.h
-  io/marker_readers.h
-  io/marker_writers.h
-  io/numeric_table_reader.cpp
-  io/read_error.cpp
-  io/recording_summary.cpp
-  io/recording_summary.h
-  io/read_error.h
-  io/session_file.cpp
-  io/session_file.h
-  io/settings_file.cpp
-  io/settings_file.h
-  io/text.cpp
-  io/text.h
-  io/vicon_csv_reader.cpp
-  io/vicon_csv_writer.cpp
-  io/xsens_dot_reader.cpp
-  io/xsens_mt_manager_reader.cpp
-  io/xsens_mt_manager_writer.cpp
-  model/calibration.cpp
-  model/calibration.h
-  model/putter_model.cpp
-  model/putter_model.h
-  model/putter_model_json.cpp
-  model/putter_model_json.h
-  model/putter_posing.cpp
-  model/putter_posing.h
-  sim/imu_error_model.cpp
-  sim/imu_error_model.h
-  sim/quintic.cpp
-  sim/quintic.h
-  sim/stroke_motion.cpp
-  sim/stroke_motion.h
-  sim/session_writer.cpp
-  sim/session_writer.h
-  sim/stroke_simulator.cpp
-  sim/stroke_simulator.h
-  validation/frame_alignment.cpp
-  validation/frame_alignment.h
-  validation/low_pass.cpp
-  validation/low_pass.h
-  validation/marker_reference.cpp
-  validation/marker_reference.h
-  validation/metrics.cpp
-  validation/metrics.h
-  validation/resample.cpp
-  validation/resample.h
-  validation/rigid_fit.cpp
-  validation/rigid_fit.h
-  validation/time_sync.cpp
-  validation/time_sync.h
-  validation/trial_validation.cpp
-  validation/trial_validation.h
+# The Qt-free heart of Puttkin: one static library per folder (layer), each linking only the
+# layers below it that it may use (docs/ARCHITECTURE.md). Links only Eigen, Ceres, NLopt and
+# json; no Qt or VTK type may appear in its headers.
+#
+# The build enforces the layering. The repository root is on no core target's include path:
+# each layer gets an include root of its own in the build tree, <build>/core-include/<layer>,
+# holding only core/<layer> (a symbolic link to the source folder), and passes it on to the
+# targets that link it. A file of a layer therefore finds its own headers and its
+# dependencies' ("core/model/putter_model.h"), and an include of any other layer's header
+# fails to compile: "core/session/session_file.h: No such file or directory". The test
+# core.layering (tests/layering) proves it for every pair of layers.
+
+set(PUTTKIN_CORE_INCLUDE_ROOT ${PROJECT_BINARY_DIR}/core-include)
+
+# puttkin_core_layer(<layer> [DEPENDS <layer>...] SOURCES <file>...): the library
+# puttkin_<layer> of the folder core/<layer>, linking the layers it DEPENDS on (declared
+# earlier). Records the layers a file of it may include (itself and, transitively, what it
+# depends on) in the global property PUTTKIN_CORE_LAYER_REACH_<layer>, and one of its headers
+# in PUTTKIN_CORE_LAYER_HEADER_<layer>, for the layering test.
+function(puttkin_core_layer layer)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "DEPENDS;SOURCES")
+  set(root ${PUTTKIN_CORE_INCLUDE_ROOT}/${layer})
+  file(MAKE_DIRECTORY ${root}/core)
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${layer} ${root}/core/${layer} SYMBOLIC)
+
+  list(TRANSFORM arg_SOURCES PREPEND ${layer}/ OUTPUT_VARIABLE sources)
+  add_library(puttkin_${layer} STATIC ${sources})
+  target_include_directories(puttkin_${layer} PUBLIC $<BUILD_INTERFACE:${root}>)
+  set(reach ${layer})
+  foreach(dependency IN LISTS arg_DEPENDS)
+    if(NOT TARGET puttkin_${dependency})
+      message(FATAL_ERROR "core layer ${layer} depends on ${dependency}, not declared before it")
+    endif()
+    target_link_libraries(puttkin_${layer} PUBLIC puttkin_${dependency})
+    get_property(below GLOBAL PROPERTY PUTTKIN_CORE_LAYER_REACH_${dependency})
+    list(APPEND reach ${below})
+  endforeach()
+  list(REMOVE_DUPLICATES reach)
+  set_target_properties(puttkin_${layer} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  puttkin_set_warnings(puttkin_${layer})
+
+  list(FILTER arg_SOURCES INCLUDE REGEX "\\.h$")
+  list(GET arg_SOURCES 0 header)
+  set_property(GLOBAL APPEND PROPERTY PUTTKIN_CORE_LAYERS ${layer})
+  set_property(GLOBAL PROPERTY PUTTKIN_CORE_LAYER_REACH_${layer} ${reach})
+  set_property(GLOBAL PROPERTY PUTTKIN_CORE_LAYER_HEADER_${layer} core/${layer}/${header})
+endfunction()
+
+# Progress and cooperative cancellation, resources, small statistics, rotations and units.
+puttkin_core_layer(common SOURCES
+  resources.cpp
+  resources.h
+  rotation.h
+  run_control.h
+  statistics.h
+  units.h
 )
-add_library(Puttkin::core ALIAS puttkin_core)
-target_include_directories(puttkin_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(puttkin_core
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE Ceres::ceres NLopt::nlopt)
-target_compile_definitions(puttkin_core PUBLIC PUTTKIN_VERSION="${PROJECT_VERSION}")
+target_link_libraries(puttkin_common PUBLIC Eigen3::Eigen)
+# The program's version, which the summary, the report and both programs print.
+target_compile_definitions(puttkin_common PUBLIC PUTTKIN_VERSION="${PROJECT_VERSION}")
 # Where findResource()/findSampleSession() look last: the trees this build came from.
 set_source_files_properties(common/resources.cpp PROPERTIES COMPILE_DEFINITIONS
   "PUTTKIN_SOURCE_RESOURCES_DIR=\"${PROJECT_SOURCE_DIR}/resources\";PUTTKIN_BUILD_SAMPLE_SESSION_DIR=\"${PROJECT_BINARY_DIR}/sample-session\"")
-set_target_properties(puttkin_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-puttkin_set_warnings(puttkin_core)
+
+# Recordings and trajectories as values.
+puttkin_core_layer(data DEPENDS common SOURCES
+  imu_recording.h
+  marker_recording.h
+  provenance.h
+  recordings.cpp
+  trajectory.h
+)
+target_link_libraries(puttkin_data PUBLIC Eigen3::Eigen)
+
+# The DH putter model, its posing and its calibration from a static capture.
+puttkin_core_layer(model DEPENDS data common SOURCES
+  calibration.cpp
+  calibration.h
+  putter_model.cpp
+  putter_model.h
+  putter_posing.cpp
+  putter_posing.h
+)
+target_link_libraries(puttkin_model PRIVATE Ceres::ceres)
+
+# File formats: the recording readers and writers, the putter model file, CSV tables.
+puttkin_core_layer(io DEPENDS model data common SOURCES
+  atomic_file.cpp
+  atomic_file.h
+  c3d_format.h
+  c3d_reader.cpp
+  c3d_writer.cpp
+  c3d_writer.h
+  csv_table_writer.cpp
+  csv_table_writer.h
+  file_format.cpp
+  file_format.h
+  imu_readers.h
+  imu_timebase.cpp
+  imu_timebase.h
+  imu_writers.h
+  marker_readers.h
+  marker_writers.h
+  numeric_table_reader.cpp
+  putter_model_json.cpp
+  putter_model_json.h
+  read_error.cpp
+  read_error.h
+  recording_summary.cpp
+  recording_summary.h
+  text.cpp
+  text.h
+  vicon_csv_reader.cpp
+  vicon_csv_writer.cpp
+  xsens_dot_reader.cpp
+  xsens_mt_manager_reader.cpp
+  xsens_mt_manager_writer.cpp
+)
+# PUBLIC while putter_model_json.h names nlohmann::ordered_json.
+target_link_libraries(puttkin_io PUBLIC nlohmann_json::nlohmann_json)
+
+# Filters, pipelines, optimisers: IMU data and the model only, never io, markers or truth.
+puttkin_core_layer(estimation DEPENDS model data common SOURCES
+  fused_smoother.cpp
+  fused_smoother.h
+  madgwick.cpp
+  madgwick.h
+  phase_segmentation.cpp
+  phase_segmentation.h
+  pipeline.cpp
+  pipeline.h
+  pipeline_settings.cpp
+  pipeline_settings.h
+  sensor_pass.h
+  sqp_optimiser.cpp
+  sqp_optimiser.h
+  strapdown.cpp
+  strapdown.h
+  stroke_problem.cpp
+  stroke_problem.h
+)
+target_link_libraries(puttkin_estimation PRIVATE Ceres::ceres NLopt::nlopt)
+
+# The marker reference, sync, alignment and metrics of estimation results.
+puttkin_core_layer(validation DEPENDS estimation model data common SOURCES
+  frame_alignment.cpp
+  frame_alignment.h
+  low_pass.cpp
+  low_pass.h
+  marker_reference.cpp
+  marker_reference.h
+  metrics.cpp
+  metrics.h
+  resample.cpp
+  resample.h
+  rigid_fit.cpp
+  rigid_fit.h
+  time_sync.cpp
+  time_sync.h
+  trial_validation.cpp
+  trial_validation.h
+)
+
+# One trial end to end from recordings, the session tables, the stroke metrics.
+puttkin_core_layer(analysis DEPENDS validation estimation io model data common SOURCES
+  analysis_settings.h
+  session_table.cpp
+  session_table.h
+  stroke_metrics.cpp
+  stroke_metrics.h
+  trial_analysis.cpp
+  trial_analysis.h
+  trial_metrics.cpp
+  trial_metrics.h
+  trial_series.cpp
+  trial_series.h
+)
+
+# The top of core: the session and settings documents, a session trial read and analysed,
+# the files an analysis writes (summary.json, trajectories), the report's content.
+puttkin_core_layer(session DEPENDS analysis validation estimation io model data common SOURCES
+  analysis_writer.cpp
+  analysis_writer.h
+  session_analysis.cpp
+  session_analysis.h
+  session_file.cpp
+  session_file.h
+  session_report.cpp
+  session_report.h
+  settings_file.cpp
+  settings_file.h
+  trial_files.cpp
+  trial_files.h
+)
+target_link_libraries(puttkin_session PRIVATE nlohmann_json::nlohmann_json)
+
+# The stroke simulator and the simulated session it writes.
+puttkin_core_layer(sim DEPENDS session io model data common SOURCES
+  imu_error_model.cpp
+  imu_error_model.h
+  quintic.cpp
+  quintic.h
+  session_writer.cpp
+  session_writer.h
+  stroke_motion.cpp
+  stroke_motion.h
+  stroke_simulator.cpp
+  stroke_simulator.h
+)
+target_link_libraries(puttkin_sim PRIVATE nlohmann_json::nlohmann_json)
+
+# Every layer, for the programs, the ui and the tests.
+add_library(puttkin_core INTERFACE)
+add_library(Puttkin::core ALIAS puttkin_core)
+target_link_libraries(puttkin_core INTERFACE puttkin_sim puttkin_session)

@@ -22,5 +22,7 @@ if(PUTTKIN_BUILD_TESTS AND PUTTKIN_BUILD_GUI)
   add_test(NAME packaging.deb_contents
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_deb.cmake)
-  set_tests_properties(packaging.deb_contents PROPERTIES LABELS "packaging;slow" TIMEOUT 600)
+  # cpack builds the preinstall target in this tree, as core.layering builds its probes.
+  set_tests_properties(packaging.deb_contents PROPERTIES LABELS "packaging;slow" TIMEOUT 600
+                       RESOURCE_LOCK build_tree)
 endif()

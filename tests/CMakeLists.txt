@@ -61,6 +61,7 @@ target_link_libraries(puttkin_core_tests PRIVATE puttkin_core Ceres::ceres HDF5:
                       GTest::gtest GTest::gtest_main)
 gtest_discover_tests(puttkin_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 
+add_subdirectory(layering)
 add_subdirectory(fuzz)
 add_subdirectory(cli)
 if(PUTTKIN_BUILD_GUI)

@@ -10,9 +10,9 @@
 
 #include "app/cli/options.h"
 #include "core/analysis/trial_analysis.h"
-#include "core/analysis/trial_files.h"
 #include "core/io/imu_readers.h"
-#include "core/io/settings_file.h"
+#include "core/session/settings_file.h"
+#include "core/session/trial_files.h"
 
 namespace puttkin::cli {
 
@@ -29,7 +29,7 @@ AnalysisOptions declareAnalysisOptions(OptionParser& parser);
 
 struct ResolvedAnalysisOptions {
   analysis::PreparedModel model;
-  io::AnalysisSettings settings;
+  analysis::AnalysisSettings settings;
   std::vector<std::string> pipelines;
   io::ImuReadOptions readOptions;
 };

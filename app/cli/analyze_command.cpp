@@ -11,10 +11,10 @@
 #include "app/cli/commands.h"
 #include "app/cli/options.h"
 #include "core/analysis/trial_analysis.h"
-#include "core/analysis/trial_files.h"
 #include "core/estimation/fused_smoother.h"
-#include "core/io/analysis_writer.h"
-#include "core/model/putter_model_json.h"
+#include "core/io/putter_model_json.h"
+#include "core/session/analysis_writer.h"
+#include "core/session/trial_files.h"
 
 namespace puttkin::cli {
 

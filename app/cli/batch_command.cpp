@@ -9,11 +9,11 @@
 #include "app/cli/commands.h"
 #include "app/cli/options.h"
 #include "app/cli/session_run.h"
-#include "core/analysis/session_analysis.h"
 #include "core/estimation/fused_smoother.h"
-#include "core/io/analysis_writer.h"
-#include "core/io/session_file.h"
-#include "core/model/putter_model_json.h"
+#include "core/io/putter_model_json.h"
+#include "core/session/analysis_writer.h"
+#include "core/session/session_analysis.h"
+#include "core/session/session_file.h"
 
 namespace puttkin::cli {
 

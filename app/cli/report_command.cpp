@@ -12,10 +12,10 @@
 #include "app/cli/commands.h"
 #include "app/cli/options.h"
 #include "app/cli/session_run.h"
-#include "core/analysis/session_analysis.h"
-#include "core/analysis/session_report.h"
-#include "core/io/analysis_writer.h"
-#include "core/io/session_file.h"
+#include "core/session/analysis_writer.h"
+#include "core/session/session_analysis.h"
+#include "core/session/session_file.h"
+#include "core/session/session_report.h"
 #include "ui/report/pdf_report.h"
 
 namespace puttkin::cli {

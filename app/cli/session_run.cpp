@@ -8,7 +8,7 @@
 #include <optional>
 #include <thread>
 
-#include "core/analysis/session_analysis.h"
+#include "core/session/session_analysis.h"
 
 namespace puttkin::cli {
 

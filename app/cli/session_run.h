@@ -8,7 +8,7 @@
 
 #include "app/cli/analysis_options.h"
 #include "core/analysis/trial_analysis.h"
-#include "core/io/session_file.h"
+#include "core/session/session_file.h"
 
 namespace puttkin::cli {
 

@@ -97,7 +97,7 @@ std::vector<std::string> alignOnSharedClock(std::vector<ImuRecording>& imus,
 
 TrialAnalysis analyzeTrial(const std::string& trialName, const model::PutterModel& model,
                            std::vector<ImuRecording> imus, const MarkerRecording* markers,
-                           const io::AnalysisSettings& settings,
+                           const AnalysisSettings& settings,
                            const std::vector<std::string>& pipelines, const RunControl& control,
                            const estimation::PhaseOverride& phaseOverride) {
   estimation::checkSensorCount(model, imus.size());  // before the alignment reads names

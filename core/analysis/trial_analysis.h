@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis/analysis_settings.h"
 #include "core/common/run_control.h"
 #include "core/data/imu_recording.h"
 #include "core/data/marker_recording.h"
 #include "core/estimation/pipeline.h"
-#include "core/io/settings_file.h"
 #include "core/model/putter_model.h"
 #include "core/validation/trial_validation.h"
 
@@ -50,7 +50,7 @@ std::vector<std::string> alignOnSharedClock(std::vector<ImuRecording>& imus,
 /// pipeline that fails or is cancelled is a result with its status.
 TrialAnalysis analyzeTrial(const std::string& trialName, const model::PutterModel& model,
                            std::vector<ImuRecording> imus, const MarkerRecording* markers,
-                           const io::AnalysisSettings& settings,
+                           const AnalysisSettings& settings,
                            const std::vector<std::string>& pipelines,
                            const RunControl& control = {},
                            const estimation::PhaseOverride& phaseOverride = {});

@@ -1,6 +1,6 @@
 #pragma once
 // Every number the estimation pipelines use (METHOD sections 4-6 and 11), with the thesis'
-// values as defaults. The settings file (core/io/settings_file.h, docs/SETTINGS.md) holds
+// values as defaults. The settings file (core/session/settings_file.h, docs/SETTINGS.md) holds
 // exactly these fields; the GUI edits the same file. SI units; names carry them.
 
 #include <string>

@@ -13,7 +13,7 @@
 #include "core/io/csv_table_writer.h"
 #include "core/io/imu_writers.h"
 #include "core/io/marker_writers.h"
-#include "core/io/session_file.h"
+#include "core/session/session_file.h"
 
 namespace puttkin::sim {
 namespace {

@@ -8,7 +8,7 @@
 #include <functional>
 #include <string>
 
-#include "core/model/putter_model_json.h"
+#include "core/io/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
 
 namespace puttkin::sim {

@@ -10,7 +10,7 @@
 #include "core/estimation/pipeline.h"
 #include "core/estimation/sensor_pass.h"
 #include "core/estimation/stroke_problem.h"
-#include "core/model/putter_model_json.h"
+#include "core/io/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
 
 namespace {

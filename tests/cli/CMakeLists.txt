@@ -12,6 +12,11 @@ target_link_libraries(puttkin_cli_tests PRIVATE puttkin_core nlohmann_json::nloh
 if(PUTTKIN_BUILD_GUI)
   target_sources(puttkin_cli_tests PRIVATE test_cli_report.cpp)
   target_link_libraries(puttkin_cli_tests PRIVATE Qt5::Gui)
+  find_program(PUTTKIN_READELF readelf REQUIRED)
+  add_test(NAME cli.links_no_widgets
+           COMMAND ${CMAKE_COMMAND} -DREADELF=${PUTTKIN_READELF} -DPROGRAM=$<TARGET_FILE:puttkin-cli>
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_libraries.cmake)
+  set_tests_properties(cli.links_no_widgets PROPERTIES LABELS cli)
 endif()
 add_dependencies(puttkin_cli_tests puttkin-cli sample_session)
 gtest_discover_tests(puttkin_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/estimation/pipeline.h"
-#include "core/model/putter_model_json.h"
+#include "core/io/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
 #include "core/validation/frame_alignment.h"
 #include "core/validation/metrics.h"

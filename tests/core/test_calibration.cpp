@@ -9,7 +9,7 @@
 #include <iostream>
 #include <random>
 
-#include "core/model/putter_model_json.h"
+#include "core/io/putter_model_json.h"
 #include "tests/test_support.h"
 
 namespace puttkin::model {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/common/units.h"
-#include "core/model/putter_model_json.h"
+#include "core/io/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
 #include "core/validation/frame_alignment.h"
 #include "tests/test_support.h"

@@ -10,7 +10,7 @@
 #include <limits>
 
 #include "core/common/units.h"
-#include "core/model/putter_model_json.h"
+#include "core/io/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
 #include "core/validation/marker_reference.h"
 #include "tests/test_support.h"

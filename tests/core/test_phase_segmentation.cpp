@@ -13,7 +13,7 @@
 #include <limits>
 #include <string>
 
-#include "core/model/putter_model_json.h"
+#include "core/io/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
 #include "tests/test_support.h"
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "core/model/putter_model_json.h"
+#include "core/io/putter_model_json.h"
 #include "tests/test_support.h"
 
 namespace puttkin::model {

@@ -1,5 +1,5 @@
 #include "core/common/units.h"
-#include "core/model/putter_model_json.h"
+#include "core/io/putter_model_json.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

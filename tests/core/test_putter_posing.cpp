@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "core/common/units.h"
-#include "core/model/putter_model_json.h"
+#include "core/io/putter_model_json.h"
 #include "tests/test_support.h"
 
 namespace puttkin::model {

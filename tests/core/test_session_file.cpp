@@ -8,10 +8,10 @@
 #include <filesystem>
 
 #include "core/io/file_format.h"
+#include "core/io/putter_model_json.h"
 #include "core/io/read_error.h"
-#include "core/io/session_file.h"
 #include "core/io/text.h"
-#include "core/model/putter_model_json.h"
+#include "core/session/session_file.h"
 #include "core/sim/session_writer.h"
 #include "tests/test_support.h"
 

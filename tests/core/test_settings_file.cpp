@@ -1,7 +1,7 @@
 // The analysis settings file: round trips, partial files, and every kind of bad file naming
 // its key.
 
-#include "core/io/settings_file.h"
+#include "core/session/settings_file.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

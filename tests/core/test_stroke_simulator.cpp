@@ -12,8 +12,8 @@
 #include "core/io/file_format.h"
 #include "core/io/imu_writers.h"
 #include "core/io/marker_writers.h"
+#include "core/io/putter_model_json.h"
 #include "core/model/calibration.h"
-#include "core/model/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
 #include "tests/test_support.h"
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/common/units.h"
-#include "core/model/putter_model_json.h"
+#include "core/io/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
 #include "core/validation/marker_reference.h"
 #include "core/validation/time_sync.h"

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/analysis/session_report.h"
+#include "core/session/session_report.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +15,7 @@
 #include <string>
 
 #include "core/common/units.h"
-#include "core/model/putter_model_json.h"
+#include "core/io/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
 #include "tests/test_support.h"
 

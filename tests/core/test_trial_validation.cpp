@@ -13,7 +13,7 @@
 
 #include "core/common/units.h"
 #include "core/estimation/phase_segmentation.h"
-#include "core/model/putter_model_json.h"
+#include "core/io/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
 #include "core/validation/trial_validation.h"
 #include "tests/test_support.h"

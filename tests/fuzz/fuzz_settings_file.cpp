@@ -4,13 +4,13 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/io/settings_file.h"
+#include "core/session/settings_file.h"
 #include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace puttkin;
   fuzz::readIgnoringReadErrors(data, size, [](std::string_view content) {
-    const io::AnalysisSettings settings = io::parseSettings(content, "fuzz-input");
+    const analysis::AnalysisSettings settings = io::parseSettings(content, "fuzz-input");
     const std::string text = io::formatSettings(settings);
     if (io::formatSettings(io::parseSettings(text, "formatted")) != text) std::abort();
   });

@@ -19,7 +19,7 @@
 #include <memory>
 
 #include "core/common/resources.h"
-#include "ui/report/export_controller.h"
+#include "ui/run/export_controller.h"
 #include "ui/run/run_controller.h"
 #include "ui/run/status_progress.h"
 #include "ui/session/session_document.h"

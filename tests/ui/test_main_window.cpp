@@ -27,7 +27,7 @@
 #include <cmath>
 
 #include "core/common/units.h"
-#include "core/io/session_file.h"
+#include "core/session/session_file.h"
 #include "ui/mainwindow/main_window.h"
 #include "ui/plots/chart_view.h"
 #include "ui/plots/session_plots.h"

@@ -27,17 +27,17 @@
 #include <exception>
 #include <filesystem>
 
-#include "core/analysis/session_analysis.h"
 #include "core/common/resources.h"
 #include "core/estimation/fused_smoother.h"
 #include "core/estimation/pipeline.h"
 #include "core/io/file_format.h"
-#include "core/model/putter_model_json.h"
+#include "core/io/putter_model_json.h"
+#include "core/session/session_analysis.h"
 #include "ui/mainwindow/trial_display.h"
 #include "ui/model/model_panel.h"
 #include "ui/plots/session_plots.h"
 #include "ui/plots/trial_plots.h"
-#include "ui/report/export_controller.h"
+#include "ui/run/export_controller.h"
 #include "ui/run/run_controller.h"
 #include "ui/run/status_progress.h"
 #include "ui/session/import_dialog.h"

@@ -4,7 +4,8 @@
 
 #include <utility>
 
-#include "core/io/analysis_writer.h"
+#include "core/session/analysis_writer.h"
+#include "ui/common/plot_style.h"
 #include "ui/plots/chart_view.h"
 #include "ui/plots/trial_plots.h"
 #include "ui/view3d/playback_bar.h"

@@ -22,6 +22,8 @@
 #include <cmath>
 #include <memory>
 
+#include "ui/common/plot_style.h"
+
 QT_CHARTS_USE_NAMESPACE
 
 namespace puttkin::ui {
@@ -63,22 +65,6 @@ void setAlpha(QLegendMarker* marker, qreal alpha) {
   marker->setPen(pen);
 }
 
-/// A round step (1, 2 or 5 times a power of ten) that cuts `span` (> 0) into about
-/// `intervals` pieces, and at least two, for tick marks people read at a glance.
-double roundStep(double span, int intervals) {
-  const double raw = span / intervals;
-  const double power = std::pow(10.0, std::floor(std::log10(raw)));
-  const double mantissa = raw / power;
-  const double round = mantissa < 1.5 ? 1.0 : mantissa < 3.5 ? 2.0 : mantissa < 7.5 ? 5.0 : 10.0;
-  double step = round * power;
-  // Fewer than two intervals may leave a single label, or none, inside the range.
-  while (span / step < 2.0) {
-    const double leading = step / std::pow(10.0, std::floor(std::log10(step) + 1e-9));
-    step *= leading < 3.5 ? 0.5 : 0.4;  // 1 -> 0.5, 2 -> 1, 5 -> 2
-  }
-  return step;
-}
-
 // Room per tick interval, px: a time label ("12.5") with space around it; a value label's
 // height with a gap, below which Qt Charts elides the labels to "...".
 constexpr double kTimeTickSpacing_px = 90.0;
@@ -106,9 +92,7 @@ void setRoundTicks(QValueAxis* axis, double step) {
   if (axis->tickType() != QValueAxis::TicksDynamic) axis->setTickType(QValueAxis::TicksDynamic);
   if (axis->tickAnchor() != kTickNudge * step) axis->setTickAnchor(kTickNudge * step);
   if (axis->tickInterval() != step) axis->setTickInterval(step);
-  // As many decimals as the step needs and no more ("1.5", "0.02", "100").
-  const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
-  const QString format = QStringLiteral("%.%1f").arg(decimals);
+  const QString format = QStringLiteral("%.%1f").arg(tickDecimals(step));
   if (axis->labelFormat() != format) axis->setLabelFormat(format);
 }
 
@@ -157,7 +141,7 @@ void ChartView::setHomeValueRange(double low, double high) {
     high += halfSpan;
   }
   const double step =
-      roundStep(high - low, intervalsFor(chart()->plotArea().height(), kValueTickSpacing_px));
+      roundTickStep(high - low, intervalsFor(chart()->plotArea().height(), kValueTickSpacing_px));
   homeLow_ = std::floor(low / step + 1e-9) * step;
   homeHigh_ = std::ceil(high / step - 1e-9) * step + 2.0 * kTickNudge * step;
   hasValueHome_ = true;
@@ -178,7 +162,7 @@ void ChartView::zoomValues(double notches, const QPoint& viewportPosition) {
       std::clamp(std::pow(kZoomPerNotch, notches), kDeepestZoom * homeSpan / span, homeSpan / span);
   const double low = anchor - (anchor - axis->min()) * factor;
   const double high = anchor + (axis->max() - anchor) * factor;
-  setRoundTicks(axis, roundStep(high - low, intervalsFor(plot.height(), kValueTickSpacing_px)));
+  setRoundTicks(axis, roundTickStep(high - low, intervalsFor(plot.height(), kValueTickSpacing_px)));
   axis->setRange(low, high);
 }
 
@@ -201,8 +185,9 @@ void ChartView::setTimeRange(double begin_s, double end_s) {
 void ChartView::resetZoom() {
   if (hasValueHome_) {
     if (QValueAxis* axis = valueAxis()) {
-      setRoundTicks(axis, roundStep(homeHigh_ - homeLow_, intervalsFor(chart()->plotArea().height(),
-                                                                       kValueTickSpacing_px)));
+      setRoundTicks(
+          axis, roundTickStep(homeHigh_ - homeLow_,
+                              intervalsFor(chart()->plotArea().height(), kValueTickSpacing_px)));
       axis->setRange(homeLow_, homeHigh_);
     }
   }
@@ -229,8 +214,8 @@ bool ChartView::applyTimeRange(double begin_s, double end_s) {
   }
   if (begin_s == axis->min() && end_s == axis->max()) return false;
   // The step first: a zoom out with the old, finer step would lay out thousands of ticks.
-  setRoundTicks(axis, roundStep(end_s - begin_s,
-                                intervalsFor(chart()->plotArea().width(), kTimeTickSpacing_px)));
+  setRoundTicks(axis, roundTickStep(end_s - begin_s, intervalsFor(chart()->plotArea().width(),
+                                                                  kTimeTickSpacing_px)));
   axis->setRange(begin_s, end_s);
   updateTimeLines();
   return true;
@@ -239,12 +224,12 @@ bool ChartView::applyTimeRange(double begin_s, double end_s) {
 void ChartView::updateTickSteps() {
   const QRectF plot = chart()->plotArea();
   if (QValueAxis* axis = timeAxis(); axis && axis->max() > axis->min()) {
-    setRoundTicks(axis, roundStep(axis->max() - axis->min(),
-                                  intervalsFor(plot.width(), kTimeTickSpacing_px)));
+    setRoundTicks(axis, roundTickStep(axis->max() - axis->min(),
+                                      intervalsFor(plot.width(), kTimeTickSpacing_px)));
   }
   if (QValueAxis* axis = valueAxis(); axis && hasValueHome_ && axis->max() > axis->min()) {
-    setRoundTicks(axis, roundStep(axis->max() - axis->min(),
-                                  intervalsFor(plot.height(), kValueTickSpacing_px)));
+    setRoundTicks(axis, roundTickStep(axis->max() - axis->min(),
+                                      intervalsFor(plot.height(), kValueTickSpacing_px)));
   }
 }
 
@@ -608,18 +593,6 @@ void ChartView::alignPlotAreas(const QVector<ChartView*>& views) {
       QTimer::singleShot(0, view, align);
     });
   }
-}
-
-QColor pipelineColour(const QString& pipeline, int position) {
-  if (pipeline == QLatin1String("standard")) return QColor(0x5B, 0x7A, 0x99);
-  if (pipeline == QLatin1String("partial")) return QColor(0xE6, 0x7E, 0x22);
-  if (pipeline == QLatin1String("proposed")) return QColor(0x2E, 0x9E, 0x4F);
-  if (pipeline == QLatin1String("fused")) return QColor(0x7E, 0x57, 0xC2);
-  // Apart from the four above and from black (the reference) and the cursor's magenta.
-  static const QColor kPalette[] = {QColor(0x00, 0x97, 0xA7), QColor(0x8D, 0x6E, 0x63),
-                                    QColor(0xC6, 0x28, 0x28), QColor(0x9E, 0x9D, 0x24)};
-  constexpr int kPaletteSize = static_cast<int>(sizeof(kPalette) / sizeof(kPalette[0]));
-  return kPalette[((position % kPaletteSize) + kPaletteSize) % kPaletteSize];
 }
 
 bool exportChartViews(const QVector<ChartView*>& views, const QString& path) {

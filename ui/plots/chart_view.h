@@ -2,7 +2,6 @@
 // The one wrapper of Qt Charts that every plot of the workstation goes through: a QChartView
 // with the interactions and the export the trial and session plots share. GUI thread only.
 
-#include <QColor>
 #include <QString>
 #include <QVector>
 #include <QtCharts/QChartGlobal>
@@ -149,10 +148,6 @@ class ChartView : public QtCharts::QChartView {
   Drag drag_ = Drag::None;
   QPoint lastDragPosition_;
 };
-
-/// The colour of pipeline `pipeline` in every plot: standard grey-blue, partial orange,
-/// proposed green; any other from a palette by its `position` among the pipelines shown.
-QColor pipelineColour(const QString& pipeline, int position);
 
 /// Renders `views` stacked top to bottom, each at its current size (a view that is not shown
 /// at a default size of 900 x 360), into `path`: a PNG at twice the pixel size when the suffix

@@ -24,6 +24,7 @@
 #include <string>
 
 #include "core/analysis/session_table.h"
+#include "ui/common/plot_style.h"
 #include "ui/plots/chart_view.h"
 
 QT_CHARTS_USE_NAMESPACE

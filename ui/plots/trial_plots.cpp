@@ -24,6 +24,7 @@
 
 #include "core/analysis/trial_series.h"
 #include "core/common/units.h"
+#include "ui/common/plot_style.h"
 #include "ui/plots/chart_view.h"
 
 QT_CHARTS_USE_NAMESPACE
@@ -70,7 +71,6 @@ const QString kSpeedTab = QStringLiteral("Speed");
 const QString kOrientationErrorTab = QStringLiteral("Orientation error");
 const QString kSignalsTab = QStringLiteral("Signals");
 
-const QColor kReferenceColour(Qt::black);
 const QColor kAxisColours[3] = {QColor(0xD6, 0x27, 0x28), QColor(0x2C, 0xA0, 0x2C),
                                 QColor(0x1F, 0x77, 0xB4)};
 // Light enough that the signals stay readable through them.
@@ -312,7 +312,7 @@ void TrialPlots::setAnalysis(std::shared_ptr<const analysis::TrialAnalysis> anal
   showSensor();
 }
 
-void TrialPlots::setSettings(const io::AnalysisSettings& settings) {
+void TrialPlots::setSettings(const analysis::AnalysisSettings& settings) {
   settings_ = settings;
   refreshPhases();
 }
@@ -494,7 +494,7 @@ void TrialPlots::showSensor() {
   }
   if (reference) {
     sources.push_back(
-        {Curve{tr("reference"), kReferenceColour, Qt::DashLine, {}, true}, reference});
+        {Curve{tr("reference"), referenceColour(), Qt::DashLine, {}, true}, reference});
   }
 
   for (int axis = 0; axis < 3; ++axis) {

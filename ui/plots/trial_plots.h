@@ -1,7 +1,7 @@
 #pragma once
 // The plots of one analysed trial, one tab each: Position, Height, Speed, Orientation error,
-// Signals. Each pipeline is one series in a fixed colour (pipelineColour, chart_view.h), the
-// marker reference a black dashed one. With markers the estimates are shown as validated, in
+// Signals. Each pipeline is one series in a fixed colour (pipelineColour, ui/common/plot_style.h),
+// the marker reference a black dashed one. With markers the estimates are shown as validated, in
 // the lab frame (estimateInLab) next to the reference; without, in the pipelines' navigation
 // frame; the axis titles say which. Bands show the constraints of the settings: the swing's
 // head-height band and the static phases' stationarity bound.
@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "core/analysis/trial_analysis.h"
-#include "core/io/settings_file.h"
+#include "core/session/settings_file.h"
 
 class QComboBox;
 class QPointF;
@@ -52,7 +52,7 @@ class TrialPlots : public QWidget {
                    const estimation::PhaseOverride& phaseOverride = {});
   /// The bands follow `settings` (height band, stationarity bound); redraws the Height and
   /// Speed charts from the series already computed.
-  void setSettings(const io::AnalysisSettings& settings);
+  void setSettings(const analysis::AnalysisSettings& settings);
   /// Moves the time cursor (IMU clock, s) on every chart without emitting cursorMoved; NaN
   /// hides it.
   void setCursorTime(double time_s);
@@ -144,7 +144,7 @@ class TrialPlots : public QWidget {
   std::shared_ptr<const analysis::TrialAnalysis> analysis_;
   std::optional<estimation::PhaseSegmentation> livePhases_;
   QString phaseProblem_;  ///< why the current settings find no phases (empty when they do)
-  io::AnalysisSettings settings_;
+  analysis::AnalysisSettings settings_;
   estimation::PhaseOverride phaseOverride_;
   double cursorTime_s_;  ///< NaN: no cursor
   std::unique_ptr<Cache> cache_;

@@ -17,7 +17,7 @@
 #include <optional>
 
 #include "core/io/atomic_file.h"
-#include "ui/plots/chart_view.h"
+#include "ui/common/plot_style.h"
 
 namespace puttkin::ui {
 namespace {
@@ -34,6 +34,10 @@ constexpr double kFigureGap = 14.0;
 constexpr double kBodyPoints = 9.0;
 constexpr double kTablePoints = 7.5;
 constexpr double kSmallestTablePoints = 5.0;
+// Tick intervals asked of roundTickStep() on a figure's plot (about 210 x 120 pt); it gives 2
+// to 5 up the side and 3 to 7 along the bottom, room enough for 5.5 pt labels.
+constexpr int kValueTickIntervals = 3;
+constexpr int kHorizontalTickIntervals = 4;
 const QColor kInk(0x20, 0x20, 0x20);
 const QColor kGrey(0x70, 0x70, 0x70);
 const QColor kRule(0xB0, 0xB0, 0xB0);
@@ -68,24 +72,12 @@ QFontMetricsF metrics(const QFont& f) {
 }
 
 QColor sourceColour(const std::string& source, int position) {
-  if (source == analysis::kReferenceSource) return QColor(0x10, 0x10, 0x10);
+  if (source == analysis::kReferenceSource) return referenceColour();
   return pipelineColour(text(source), position);
 }
 
-/// A step of 1, 2 or 5 times a power of ten that cuts `span` into about `intervals` parts.
-double niceStep(double span, int intervals) {
-  if (!(span > 0.0) || !std::isfinite(span)) return 1.0;
-  const double raw = span / std::max(1, intervals);
-  const double power = std::pow(10.0, std::floor(std::log10(raw)));
-  for (const double factor : {1.0, 2.0, 5.0}) {
-    if (factor * power >= raw) return factor * power;
-  }
-  return 10.0 * power;
-}
-
 QString tickLabel(double value, double step) {
-  const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
-  return QString::number(std::abs(value) < 1e-9 * step ? 0.0 : value, 'f', decimals);
+  return QString::number(std::abs(value) < 1e-9 * step ? 0.0 : value, 'f', tickDecimals(step));
 }
 
 struct Range {
@@ -390,7 +382,7 @@ class PageWriter {
 
     // Grid and ticks.
     p.setFont(font(5.5));
-    const double yStep = niceStep(ys.high - ys.low, 5);
+    const double yStep = roundTickStep(ys.high - ys.low, kValueTickIntervals);
     for (double y = std::ceil(ys.low / yStep) * yStep; y <= ys.high + 1e-9 * yStep; y += yStep) {
       const QPointF at = toPage(xs.low, y);
       p.setPen(QPen(kGrid, 0.4));
@@ -400,7 +392,7 @@ class PageWriter {
                  tickLabel(y, yStep));
     }
     if (!bars) {
-      const double xStep = niceStep(xs.high - xs.low, 6);
+      const double xStep = roundTickStep(xs.high - xs.low, kHorizontalTickIntervals);
       for (double x = std::ceil(xs.low / xStep) * xStep; x <= xs.high + 1e-9 * xStep; x += xStep) {
         const QPointF at = toPage(x, ys.low);
         p.setPen(QPen(kGrid, 0.4));

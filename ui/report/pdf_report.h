@@ -1,5 +1,5 @@
 #pragma once
-// The session report (core/analysis/session_report.h) painted as a PDF: A4 portrait, vector
+// The session report (core/session/session_report.h) painted as a PDF: A4 portrait, vector
 // text and figures (QPdfWriter; fonts embedded, so pdftotext reads the tables back), a title
 // block on the first page, every section on a new page, page numbers "Page i of N" in the
 // footer. Tables that run past a page continue on the next with their header repeated.
@@ -9,8 +9,8 @@
 
 #include <QString>
 
-#include "core/analysis/session_report.h"
 #include "core/common/run_control.h"
+#include "core/session/session_report.h"
 
 namespace puttkin::ui {
 

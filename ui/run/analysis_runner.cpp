@@ -6,8 +6,8 @@
 #include <chrono>
 #include <exception>
 
-#include "core/analysis/session_analysis.h"
 #include "core/common/run_control.h"
+#include "core/session/session_analysis.h"
 
 namespace puttkin::ui {
 namespace {

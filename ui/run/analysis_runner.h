@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "core/analysis/trial_analysis.h"
-#include "core/io/session_file.h"
-#include "core/io/settings_file.h"
 #include "core/model/putter_model.h"
+#include "core/session/session_file.h"
+#include "core/session/settings_file.h"
 
 namespace puttkin::ui {
 
@@ -26,7 +26,7 @@ using SharedTrialAnalysis = std::shared_ptr<const analysis::TrialAnalysis>;
 struct AnalysisJob {
   io::Session session;
   model::PutterModel model;
-  io::AnalysisSettings settings;
+  analysis::AnalysisSettings settings;
   std::vector<std::string> pipelines;
   std::vector<std::size_t> trials;  ///< indices into session.trials, run in this order
 };

@@ -9,7 +9,6 @@
 #include <string>
 
 #include "core/io/file_format.h"
-#include "core/io/session_file.h"
 #include "core/model/putter_model.h"
 #include "ui/session/session_document.h"
 

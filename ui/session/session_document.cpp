@@ -7,10 +7,10 @@
 #include <functional>
 #include <utility>
 
-#include "core/analysis/session_analysis.h"
-#include "core/analysis/trial_files.h"
 #include "core/estimation/phase_segmentation.h"
-#include "core/model/putter_model_json.h"
+#include "core/io/putter_model_json.h"
+#include "core/session/session_analysis.h"
+#include "core/session/trial_files.h"
 
 namespace puttkin::ui {
 namespace {
@@ -49,7 +49,7 @@ void SessionDocument::open(const QString& path) {
   io::Session session = io::loadSession(path.toStdString());
   const analysis::PreparedModel prepared = analysis::prepareModel(
       session.resolve(session.modelFile), analysis::staticCaptureOf(session));
-  io::AnalysisSettings settings;
+  analysis::AnalysisSettings settings;
   if (const auto settingsFile = analysis::settingsFileOf(session)) {
     settings = io::loadSettings(*settingsFile);
   }
@@ -73,7 +73,7 @@ void SessionDocument::reset(const QString& modelFile) {
   filePath_.clear();
   model_ = std::move(model);
   modelNotes_.clear();
-  settings_ = io::AnalysisSettings{};
+  settings_ = analysis::AnalysisSettings{};
   trials_.clear();
   modified_ = false;
   emit sessionReplaced();
@@ -95,7 +95,7 @@ void SessionDocument::saveAs(const QString& path) {
   }
   session.folder = target.parent_path();
   const bool defaultSettings =
-      io::formatSettings(settings_) == io::formatSettings(io::AnalysisSettings{});
+      io::formatSettings(settings_) == io::formatSettings(analysis::AnalysisSettings{});
   if (!defaultSettings || !session.settingsFile.empty()) {
     if (session.settingsFile.empty()) {
       session.settingsFile = target.parent_path() / (target.stem().string() + ".settings.json");
@@ -151,7 +151,7 @@ void SessionDocument::markAllStale() {
   }
 }
 
-void SessionDocument::setSettings(const io::AnalysisSettings& settings) {
+void SessionDocument::setSettings(const analysis::AnalysisSettings& settings) {
   settings_ = settings;
   markAllStale();
   setModified(true);

@@ -17,11 +17,11 @@
 #include <string>
 #include <vector>
 
-#include "core/analysis/session_analysis.h"
 #include "core/analysis/trial_analysis.h"
-#include "core/io/session_file.h"
-#include "core/io/settings_file.h"
 #include "core/model/putter_model.h"
+#include "core/session/session_analysis.h"
+#include "core/session/session_file.h"
+#include "core/session/settings_file.h"
 
 class QUndoCommand;
 
@@ -70,7 +70,7 @@ class SessionDocument : public QObject {
   const model::PutterModel& model() const { return model_; }
   /// Notes from preparing the model (the calibration residual, dropped markers).
   const QStringList& modelNotes() const { return modelNotes_; }
-  const io::AnalysisSettings& settings() const { return settings_; }
+  const analysis::AnalysisSettings& settings() const { return settings_; }
   const std::vector<TrialState>& trials() const { return trials_; }
   std::size_t trialCount() const { return trials_.size(); }
 
@@ -85,8 +85,8 @@ class SessionDocument : public QObject {
   /// the current settings, on the IMUs of its last results). Nothing to check without results.
   void checkTrialPhases(std::size_t trial, const estimation::PhaseOverride& phases) const;
 
-  void setSettings(const io::AnalysisSettings& settings);  ///< every trial becomes stale
-  void setModel(const model::PutterModel& model);          ///< every trial becomes stale
+  void setSettings(const analysis::AnalysisSettings& settings);  ///< every trial becomes stale
+  void setModel(const model::PutterModel& model);                ///< every trial becomes stale
   void setTrialResult(std::size_t trial, std::shared_ptr<const analysis::TrialAnalysis> result);
   void setTrialError(std::size_t trial, const QString& error);
   /// The trial's phase boundaries set by hand (the session file's "phases"); its results
@@ -137,7 +137,7 @@ class SessionDocument : public QObject {
   QString filePath_;
   model::PutterModel model_;
   QStringList modelNotes_;
-  io::AnalysisSettings settings_;
+  analysis::AnalysisSettings settings_;
   std::vector<TrialState> trials_;
   bool modified_ = false;
 };

@@ -17,7 +17,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/io/settings_file.h"
+#include "core/session/settings_file.h"
 
 namespace puttkin::ui {
 

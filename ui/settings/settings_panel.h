@@ -15,7 +15,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "core/io/settings_file.h"
+#include "core/session/settings_file.h"
 
 class QLabel;
 class QPushButton;

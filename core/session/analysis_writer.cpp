@@ -1,4 +1,4 @@
-#include "core/io/analysis_writer.h"
+#include "core/session/analysis_writer.h"
 
 #include <nlohmann/json.hpp>
 

@@ -1,11 +1,11 @@
-#include "ui/report/report_exporter.h"
+#include "ui/run/report_exporter.h"
 
 #include <QMetaObject>
 #include <QPointer>
 #include <QtConcurrent/QtConcurrentRun>
 
-#include "core/analysis/session_report.h"
 #include "core/common/run_control.h"
+#include "core/session/session_report.h"
 #include "ui/report/pdf_report.h"
 #include "ui/run/background_thread.h"
 

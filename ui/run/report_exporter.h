@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "core/analysis/trial_analysis.h"
-#include "core/io/session_file.h"
 #include "core/model/putter_model.h"
+#include "core/session/session_file.h"
 
 namespace puttkin::ui {
 

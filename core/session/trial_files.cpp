@@ -1,11 +1,11 @@
-#include "core/analysis/trial_files.h"
+#include "core/session/trial_files.h"
 
 #include <sstream>
 #include <stdexcept>
 
 #include "core/io/file_format.h"
+#include "core/io/putter_model_json.h"
 #include "core/model/calibration.h"
-#include "core/model/putter_model_json.h"
 
 namespace puttkin::analysis {
 

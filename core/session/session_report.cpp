@@ -1,4 +1,4 @@
-#include "core/analysis/session_report.h"
+#include "core/session/session_report.h"
 
 #include <Eigen/Geometry>
 
@@ -11,12 +11,12 @@
 #include <optional>
 #include <stdexcept>
 
-#include "core/analysis/session_analysis.h"
 #include "core/analysis/session_table.h"
 #include "core/analysis/trial_series.h"
 #include "core/common/units.h"
-#include "core/io/analysis_writer.h"
 #include "core/model/putter_posing.h"
+#include "core/session/analysis_writer.h"
+#include "core/session/session_analysis.h"
 
 namespace puttkin::analysis {
 namespace {

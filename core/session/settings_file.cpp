@@ -1,4 +1,4 @@
-#include "core/io/settings_file.h"
+#include "core/session/settings_file.h"
 
 #include <nlohmann/json.hpp>
 

@@ -1,11 +1,11 @@
-#include "ui/report/export_controller.h"
+#include "ui/run/export_controller.h"
 
 #include <exception>
 #include <filesystem>
 #include <vector>
 
-#include "core/io/analysis_writer.h"
-#include "ui/report/report_exporter.h"
+#include "core/session/analysis_writer.h"
+#include "ui/run/report_exporter.h"
 #include "ui/run/status_progress.h"
 #include "ui/session/session_document.h"
 

@@ -17,7 +17,7 @@
 
 #include "core/analysis/trial_analysis.h"
 #include "core/analysis/trial_metrics.h"
-#include "core/io/session_file.h"
+#include "core/session/session_file.h"
 
 namespace puttkin::analysis {
 

@@ -16,19 +16,15 @@
 #include <string>
 #include <string_view>
 
-#include "core/estimation/pipeline_settings.h"
-#include "core/validation/trial_validation.h"
+#include "core/analysis/analysis_settings.h"
 
 namespace puttkin::io {
 
 /// The value of the "format" key this code reads and writes.
 inline constexpr const char* kSettingsFormat = "puttkin-settings/1";
 
-/// Everything an analysis run is configured by; the defaults are the thesis' values.
-struct AnalysisSettings {
-  estimation::PipelineSettings estimation;
-  validation::ValidationSettings validation;
-};
+/// The document a settings file holds.
+using analysis::AnalysisSettings;
 
 /// Parses a settings file's text; `fileName` only labels errors. Throws ReadError: for a JSON
 /// syntax error at the byte offset (0-based) that nlohmann reports, otherwise naming the key

@@ -1,4 +1,4 @@
-#include "core/model/putter_model_json.h"
+#include "core/io/putter_model_json.h"
 
 #include <Eigen/SVD>
 

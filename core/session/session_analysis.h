@@ -9,7 +9,7 @@
 
 #include "core/analysis/trial_analysis.h"
 #include "core/io/imu_readers.h"
-#include "core/io/session_file.h"
+#include "core/session/session_file.h"
 
 namespace puttkin::analysis {
 
@@ -24,8 +24,7 @@ std::optional<std::filesystem::path> settingsFileOf(const io::Session& session);
 /// analyzeTrial() throw (io::ReadError naming the file, std::invalid_argument,
 /// estimation::PhaseError).
 TrialAnalysis analyzeSessionTrial(const io::Session& session, std::size_t trialIndex,
-                                  const model::PutterModel& model,
-                                  const io::AnalysisSettings& settings,
+                                  const model::PutterModel& model, const AnalysisSettings& settings,
                                   const std::vector<std::string>& pipelines,
                                   const io::ImuReadOptions& readOptions = {},
                                   const RunControl& control = {});

@@ -1,10 +1,10 @@
-#include "core/analysis/session_analysis.h"
+#include "core/session/session_analysis.h"
 
 #include <map>
 #include <stdexcept>
 
-#include "core/analysis/trial_files.h"
 #include "core/estimation/fused_smoother.h"
+#include "core/session/trial_files.h"
 
 namespace puttkin::analysis {
 
@@ -19,8 +19,7 @@ std::optional<std::filesystem::path> settingsFileOf(const io::Session& session) 
 }
 
 TrialAnalysis analyzeSessionTrial(const io::Session& session, std::size_t trialIndex,
-                                  const model::PutterModel& model,
-                                  const io::AnalysisSettings& settings,
+                                  const model::PutterModel& model, const AnalysisSettings& settings,
                                   const std::vector<std::string>& pipelines,
                                   const io::ImuReadOptions& readOptions,
                                   const RunControl& control) {

@@ -1,0 +1,23 @@
+# The libraries PROGRAM (puttkin-cli) is linked against: QtGui for the report's PDF, and none
+# of the workstation's Widgets, Charts or VTK (docs/ARCHITECTURE.md).
+execute_process(COMMAND ${READELF} --dynamic ${PROGRAM} RESULT_VARIABLE status
+                OUTPUT_VARIABLE dynamic ERROR_VARIABLE dynamic)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "${READELF} --dynamic ${PROGRAM} failed:\n${dynamic}")
+endif()
+string(REGEX MATCHALL "\\(NEEDED\\)[^\n]*\\[([^]\n]+)\\]" entries "${dynamic}")
+set(needed "")
+foreach(entry IN LISTS entries)
+  string(REGEX REPLACE ".*\\[([^]]+)\\]" "\\1" library "${entry}")
+  list(APPEND needed ${library})
+endforeach()
+list(JOIN needed "\n  " listed)
+if(NOT needed MATCHES "libQt5Gui\\.so")
+  message(FATAL_ERROR "${PROGRAM} does not link QtGui (is the report built?); it needs:\n  ${listed}")
+endif()
+foreach(forbidden IN ITEMS "libQt5Widgets" "libQt5Charts" "libQt5PrintSupport" "libvtk")
+  if(needed MATCHES "${forbidden}")
+    message(FATAL_ERROR "${PROGRAM} links ${forbidden}; it needs:\n  ${listed}")
+  endif()
+endforeach()
+message(STATUS "${PROGRAM} needs:\n  ${listed}")
