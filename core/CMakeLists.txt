@@ -52,6 +52,8 @@ puttkin_core_layer(common SOURCES
   resources.h
   rotation.h
   run_control.h
+  settings_schema.cpp
+  settings_schema.h
   statistics.h
   units.h
 )
@@ -99,6 +101,8 @@ puttkin_core_layer(io DEPENDS model data common SOURCES
   imu_timebase.cpp
   imu_timebase.h
   imu_writers.h
+  json_document.cpp
+  json_document.h
   marker_readers.h
   marker_writers.h
   numeric_table_reader.cpp
@@ -116,7 +120,8 @@ puttkin_core_layer(io DEPENDS model data common SOURCES
   xsens_mt_manager_reader.cpp
   xsens_mt_manager_writer.cpp
 )
-# PUBLIC while putter_model_json.h names nlohmann::ordered_json.
+# PUBLIC for json_document.h, the strict JSON reader that the document readers above io
+# include in their sources (no public header of a document names nlohmann).
 target_link_libraries(puttkin_io PUBLIC nlohmann_json::nlohmann_json)
 
 # Filters, pipelines, optimisers: IMU data and the model only, never io, markers or truth.
@@ -159,6 +164,8 @@ puttkin_core_layer(validation DEPENDS estimation model data common SOURCES
   time_sync.h
   trial_validation.cpp
   trial_validation.h
+  validation_settings.cpp
+  validation_settings.h
 )
 
 # One trial end to end from recordings, the session tables, the stroke metrics.

@@ -16,7 +16,8 @@ dpkg-query -W -f='${Status}' clang libclang-rt-14-dev 2>/dev/null | grep -c "ok 
   --no-install-recommends clang libclang-rt-14-dev >/dev/null; }
 
 cmake --preset fuzz >/dev/null
-targets=(xsens_mt_manager xsens_dot numeric_table vicon_csv c3d detect_format settings_file)
+targets=(xsens_mt_manager xsens_dot numeric_table vicon_csv c3d detect_format settings_file
+         session_file)
 cmake --build --preset fuzz --target "${targets[@]/#/fuzz_}"
 
 # Real files that seed each reader (copied into the build folder's corpus, never the repo).

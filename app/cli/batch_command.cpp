@@ -30,8 +30,6 @@ void writeSessionCorrectedModel(const std::string& file, const model::PutterMode
   }
   model::PutterModelDocument corrected;
   corrected.model = estimation::applyMountCorrections(model, pooled.corrections);
-  corrected.source["name"] =
-      "fused mount correction, median of " + std::to_string(pooled.trials.size()) + " trials";
   model::savePutterModel(file, corrected);
   std::cout << "corrected model: " << file << " (median of " << pooled.trials.size() << " of "
             << run.analysed.size() << " trials)\n";
@@ -76,7 +74,7 @@ int runBatch(const Arguments& arguments) {
     }
     const std::filesystem::path outFolder(**out);
     const SessionRun run = analyseSession("batch", session, resolved, *jobs ? **jobs : 0.0);
-    io::writeSessionOutputs(outFolder, analysedTrials(run));
+    io::writeSessionOutputs(outFolder, analysedTrials(run), resolved.settings.metrics);
     if (*correctedModel) writeSessionCorrectedModel(**correctedModel, resolved.model.model, run);
     std::cout << run.analysed.size() << " of " << session.trials.size() << " trials analysed on "
               << run.threads << " threads in " << std::fixed << std::setprecision(2) << run.wall_s

@@ -43,7 +43,7 @@ int runReport(const Arguments& arguments) {
     for (const std::string& note : resolved.model.notes) std::cout << "note: " << note << '\n';
     const SessionRun run = analyseSession("report", session, resolved, *jobs ? **jobs : 0.0);
     const analysis::ReportInput input = analysis::sessionReportInput(
-        session, sessionFile, resolved.model.model, analysedTrials(run));
+        session, sessionFile, resolved.model.model, analysedTrials(run), resolved.settings.metrics);
     if (*csv) {
       io::writeSessionOutputs(**csv, input.trials, input.metrics);
       std::cout << "tables in " << **csv << '\n';

@@ -1,17 +1,17 @@
 #pragma once
-// Everything one analysis run is configured by: the estimation pipelines' settings and the
-// validation's. core/session/settings_file.h reads and writes it as "puttkin-settings/1"
-// (docs/SETTINGS.md).
+// Everything an analysis run is configured by: the sections of the settings file
+// (docs/SETTINGS.md). The defaults are the thesis' values.
 
+#include "core/analysis/stroke_metrics.h"
 #include "core/estimation/pipeline_settings.h"
-#include "core/validation/trial_validation.h"
+#include "core/validation/validation_settings.h"
 
 namespace puttkin::analysis {
 
-/// The defaults are the thesis' values.
 struct AnalysisSettings {
   estimation::PipelineSettings estimation;
   validation::ValidationSettings validation;
+  StrokeMetricsSettings metrics;
 };
 
 }  // namespace puttkin::analysis

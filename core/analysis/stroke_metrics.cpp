@@ -501,24 +501,77 @@ StrokeGeometry strokeGeometry(const model::PutterModel& model) {
   return geometry;
 }
 
+namespace {
+
+settings::Schema<StrokeMetricsSettings> buildSettingsSchema() {
+  using settings::Range;
+  settings::SchemaBuilder<StrokeMetricsSettings> b;
+  const Range positive = Range::positive();
+  b.group("", "Stroke metrics",
+          "`StrokeMetricsSettings` (`core/analysis/stroke_metrics.h`): how the takeaway, the "
+          "finish and the state at impact are found (docs/STROKE_METRICS.md, \"Events\").");
+  b.caption("rest and motion");
+  b.add(PUTTKIN_SETTING(restSpeed_m_s),
+        {"rest speed", "m/s", positive, 0.001, "The head rests below this speed."});
+  b.add(PUTTKIN_SETTING(movingSpeed_m_s),
+        {"moving speed", "m/s", Range::any(), 0.001, "The head clearly moves above this speed."});
+  b.rule("movingSpeed_m_s", "> `restSpeed_m_s`",
+         [](const StrokeMetricsSettings& s) -> std::optional<std::string> {
+           if (s.movingSpeed_m_s > s.restSpeed_m_s) return std::nullopt;
+           return "must exceed restSpeed_m_s (" + settings::numberText(s.restSpeed_m_s) +
+                  "), found " + settings::numberText(s.movingSpeed_m_s);
+         });
+  b.caption("quiet rest");
+  b.add(PUTTKIN_SETTING(restNoiseMargin),
+        {"noise margin", "", positive, 1.0,
+         "A rest is quiet when this times its RMS speed is below `restSpeed_m_s`: the events "
+         "are then fitted to the stop's own shape."});
+  b.add(PUTTKIN_SETTING(quietRestSpeed_m_s),
+        {"quiet fit from", "m/s", positive, 0.0005,
+         "The quiet fit starts at this speed at least."});
+  b.add(PUTTKIN_SETTING(stopFitSamples),
+        {"fit samples", "", Range::atLeast(3.0), 1.0,
+         "Samples the quiet and the noisy fits need at least; fewer falls back to the "
+         "crossings."});
+  b.caption("noisy rest");
+  b.add(PUTTKIN_SETTING(noisySpeedMargin),
+        {"noisy margin", "", positive, 0.5,
+         "A rest is too noisy for the speed's crossings when this times its RMS speed is above "
+         "`restSpeed_m_s`: the events then come from the head's displacement."});
+  b.add(PUTTKIN_SETTING(noisyDisplacementMargin),
+        {"displacement margin", "", positive, 0.5,
+         "The displacement fit starts at this times the displacement's rest RMS..."});
+  b.add(PUTTKIN_SETTING(noisyRestDisplacement_m),
+        {"displacement from", "m", positive, 0.0005, "...and at this displacement at least."});
+  b.caption("impact");
+  b.add(PUTTKIN_SETTING(impactLookback_samples),
+        {"impact lookback", "", Range::atLeast(1.0), 1.0,
+         "The state at impact comes from the samples before sample impact - this + 1."});
+  b.add(PUTTKIN_SETTING(impactFitSamples),
+        {"impact fit samples", "", Range::nonNegative(), 1.0,
+         "0: the state at impact is extrapolated through the last three samples; N >= 6: "
+         "fitted over the last N (a cubic of the position, a quadratic of the rotation)."});
+  b.rule("impactFitSamples", "0 or >= 6",
+         [](const StrokeMetricsSettings& s) -> std::optional<std::string> {
+           if (s.impactFitSamples == 0 || s.impactFitSamples >= 6) return std::nullopt;
+           return "must be 0 or at least 6, found " + std::to_string(s.impactFitSamples);
+         });
+  return b.take();
+}
+
+}  // namespace
+
+const settings::Schema<StrokeMetricsSettings>& strokeMetricsSettingsSchema() {
+  static const settings::Schema<StrokeMetricsSettings> schema = buildSettingsSchema();
+  return schema;
+}
+
 StrokeMetrics computeStrokeMetrics(const model::PutterModel& model,
                                    const estimation::PhaseSegmentation& phases,
                                    const std::vector<Trajectory>& sensors,
                                    const StrokeMetricsSettings& settings) {
-  if (!(settings.restSpeed_m_s > 0.0) || !(settings.movingSpeed_m_s > settings.restSpeed_m_s) ||
-      !std::isfinite(settings.movingSpeed_m_s)) {
-    refuse("the speeds need 0 < restSpeed_m_s < movingSpeed_m_s");
-  }
-  const auto positive = [](double value) { return value > 0.0 && std::isfinite(value); };
-  if (!positive(settings.restNoiseMargin) || !positive(settings.quietRestSpeed_m_s) ||
-      !positive(settings.noisySpeedMargin) || !positive(settings.noisyDisplacementMargin) ||
-      !positive(settings.noisyRestDisplacement_m)) {
-    refuse("the rest margins and levels must be positive and finite");
-  }
-  if (settings.stopFitSamples < 3) refuse("stopFitSamples must be >= 3");
-  if (settings.impactLookback_samples < 1) refuse("impactLookback_samples must be >= 1");
-  if (settings.impactFitSamples != 0 && settings.impactFitSamples < 6) {
-    refuse("impactFitSamples must be 0 or >= 6");
+  if (const auto problem = settings::firstProblem(strokeMetricsSettingsSchema(), settings)) {
+    refuse("settings: " + problem->text());
   }
   const auto lookback = static_cast<std::size_t>(settings.impactLookback_samples);
   const StrokeGeometry geometry = strokeGeometry(model);

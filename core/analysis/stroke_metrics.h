@@ -21,6 +21,7 @@
 #include <limits>
 #include <vector>
 
+#include "core/common/settings_schema.h"
 #include "core/data/trajectory.h"
 #include "core/estimation/phase_segmentation.h"
 #include "core/model/putter_model.h"
@@ -49,48 +50,26 @@ struct StrokeGeometry {
 /// (model::findProblem) or has no sensor named "head" or "shaft".
 StrokeGeometry strokeGeometry(const model::PutterModel& model);
 
-/// How the takeaway and the finish are found from the head speed (docs/STROKE_METRICS.md).
+/// How the takeaway, the finish and the state at impact are found: the "metrics" section of
+/// the settings file. Each field's unit, range and meaning are declared once, in
+/// strokeMetricsSettingsSchema(); docs/STROKE_METRICS.md ("Events") says how they are used and
+/// why each default is what it is.
 struct StrokeMetricsSettings {
-  /// The head rests below this speed, m/s (> 0). Default 0.01: above a still hand's tremor
-  /// (1-2.5 mm/s at the head) and the pipelines' 5 mm/s stationarity bound.
   double restSpeed_m_s = 0.01;
-  /// The head clearly moves above this speed, m/s (> restSpeed_m_s). Default 0.04: reached
-  /// within a tenth of the backswing by the slowest putt.
   double movingSpeed_m_s = 0.04;
-  /// A rest is quiet when restNoiseMargin times its RMS speed (about the rest velocity) is
-  /// below restSpeed_m_s: the takeaway and the finish are then fitted to the samples from
-  /// this margin above the noise, but at least quietRestSpeed_m_s, to a few times it, where
-  /// the stop's own shape shows (docs/STROKE_METRICS.md). Defaults 30 and 0.001 m/s: a still
-  /// hand's tremor (1-2.5 mm/s) keeps the crossings of restSpeed_m_s and movingSpeed_m_s.
   double restNoiseMargin = 30.0;
   double quietRestSpeed_m_s = 0.001;
-  /// Samples the quiet and the noisy fits need at least (>= 3); fewer falls back to the
-  /// crossings.
   std::size_t stopFitSamples = 5;
-  /// A rest is too noisy for the speed's crossings when noisySpeedMargin times its RMS speed
-  /// is above restSpeed_m_s (a marker reference: differentiated 0.3 mm noise gives about
-  /// 20 mm/s per frame, 6 mm/s low-passed at 12 Hz): the events then come from the head
-  /// centre's distance from its rest position, fitted as a cube of the time from
-  /// noisyDisplacementMargin times its rest RMS, but at least noisyRestDisplacement_m, upwards.
-  /// Defaults 3, 5 and 0.001 m: the reference's low-pass spreads the start of the motion over
-  /// about a frame each way, and at 0.5 mm the fit began inside that spread (takeaway 33 ms
-  /// off at worst on 12 simulated trials, 19 ms from 1 mm; per-frame fits 20 ms either way).
   double noisySpeedMargin = 3.0;
   double noisyDisplacementMargin = 5.0;
   double noisyRestDisplacement_m = 0.001;
-  /// The state at impact is extrapolated from the samples before sample impact -
-  /// impactLookback_samples + 1 (>= 1). Default 1, the samples before the contact's: an IMU
-  /// sample holds nothing of later times. A marker reference needs 2: its resampling onto the
-  /// IMU clock takes its tangents from the frames on both sides, so the sample just before the
-  /// contact's already feels the ball.
   int impactLookback_samples = 1;
-  /// 0 (default): the impact state is extrapolated through the last three samples (an
-  /// estimate is smooth). N >= 6: a least-squares cubic of the head centre's position and a
-  /// quadratic of the orientations' rotation vectors over the last N samples, evaluated at the
-  /// impact (a marker reference: each frame carries the markers' noise, which a three-sample
-  /// extrapolation over the lookback would multiply tenfold).
   int impactFitSamples = 0;
 };
+
+/// The descriptor of every field of StrokeMetricsSettings, in file order, with the checks
+/// across fields (restSpeed_m_s < movingSpeed_m_s, impactFitSamples 0 or >= 6).
+const settings::Schema<StrokeMetricsSettings>& strokeMetricsSettingsSchema();
 
 /// One stroke's metrics. SI units; angles in rad. The names in brackets are those SAM
 /// PuttLab and Blast Motion show (docs/STROKE_METRICS.md lists them with their sources).

@@ -7,13 +7,14 @@
 
 #include "core/common/units.h"
 #include "core/io/atomic_file.h"
+#include "core/io/json_document.h"
 #include "core/io/read_error.h"
 #include "core/io/text.h"
 
 namespace puttkin::model {
 namespace {
 
-using Json = nlohmann::ordered_json;
+using io::json::Json;
 
 // Hand-written matrices ("0.9397") are accepted to this tolerance and then made exact.
 constexpr double kRotationReadTolerance = 1e-3;
@@ -309,23 +310,9 @@ Json sourceArray(const Json& source, const char* key) {
 }  // namespace
 
 PutterModelDocument parsePutterModel(std::string_view text, const std::string& fileName) {
-  Json source;
-  try {
-    source = Json::parse(text.begin(), text.end());
-  } catch (const Json::parse_error& error) {
-    // nlohmann counts bytes from 1 (the byte it stopped at); ReadError counts from 0.
-    const std::size_t offset = error.byte > 0 ? error.byte - 1 : 0;
-    std::string reason = error.what();
-    const std::size_t start = reason.find("parse error");
-    if (start != std::string::npos) reason = reason.substr(start);
-    throw io::ReadError::atOffset(fileName, offset, "JSON " + reason);
-  } catch (const Json::exception& error) {
-    // For example a number too large for a double ("1e999").
-    throw io::ReadError::atLine(fileName, 0, std::string("JSON: ") + error.what());
-  }
   PutterModelDocument document;
-  document.model = ModelReader(fileName).read(source);
-  document.source = std::move(source);
+  document.model = ModelReader(fileName).read(io::json::parseObject(text, fileName));
+  document.source = std::string(text);
   return document;
 }
 
@@ -336,7 +323,9 @@ PutterModelDocument loadPutterModel(const std::filesystem::path& path) {
 std::string formatPutterModel(const PutterModelDocument& document) {
   const PutterModel& model = document.model;
   requireValid(model);
-  Json merged = document.source.is_object() ? document.source : Json::object();
+  // The source was read by parsePutterModel(): valid JSON; anything else is left out.
+  Json merged = Json::parse(document.source, nullptr, false);
+  if (!merged.is_object()) merged = Json::object();
   merged["format"] = kPutterModelFormat;
   if (model.name.empty()) {
     merged.erase("name");

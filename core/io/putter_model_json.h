@@ -5,8 +5,6 @@
 // merges the model back into it (rows by position, sensors and markers by name), so notes
 // and other tools' keys survive a load-edit-save cycle. Key order is kept as well.
 
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -18,15 +16,18 @@ namespace puttkin::model {
 /// The value of the "format" key this code reads and writes.
 inline constexpr const char* kPutterModelFormat = "putter-model/1";
 
-/// A model with the JSON it came from (empty for a model made in code).
+/// A model with the JSON text it came from (empty for a model made in code), into which
+/// saving merges the model, so that the keys this code does not read survive.
 struct PutterModelDocument {
   PutterModel model;
-  nlohmann::ordered_json source;
+  std::string source;
 };
 
-/// Parses a model file's text. `fileName` only labels errors. Throws io::ReadError: for a JSON
-/// syntax error at the byte offset (0-based) that nlohmann reports, otherwise naming the key,
-/// e.g. "rows[4].d_m: expected a number", "format: expected 'putter-model/1'",
+/// Parses a model file's text (through the strict JSON reader, core/io/json_document.h, which
+/// keeps the keys the format promises to keep). `fileName` only labels errors. Throws
+/// io::ReadError: for a JSON syntax error at its byte offset (0-based), otherwise naming the
+/// key, e.g. "rows[4].d_m: expected a number", "rows[4].d_m: number out of range (1e999)",
+/// "format: expected 'putter-model/1'",
 /// "sensors[1].link: 12 is past the last link (10)". Rotation matrices that are orthonormal
 /// to 1e-3 are accepted and replaced by the nearest rotation.
 PutterModelDocument parsePutterModel(std::string_view text, const std::string& fileName = {});

@@ -1,13 +1,12 @@
 #include "core/session/session_file.h"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <utility>
 
 #include "core/io/atomic_file.h"
+#include "core/io/json_document.h"
 #include "core/io/read_error.h"
 #include "core/io/text.h"
 
@@ -15,7 +14,7 @@ namespace puttkin::io {
 namespace {
 
 constexpr const char* kFormat = "puttkin-session/1";
-using Json = nlohmann::ordered_json;
+using json::Json;
 
 std::string requireString(const Json& object, const std::string& key, const std::string& where,
                           const std::string& file, bool required = true) {
@@ -70,30 +69,27 @@ std::filesystem::path Session::resolve(const std::filesystem::path& path) const 
 }
 
 Session parseSession(std::string_view text, const std::string& fileName) {
-  Json json;
-  try {
-    json = Json::parse(text);
-  } catch (const Json::parse_error& error) {
-    throw ReadError::atOffset(fileName, error.byte == 0 ? 0 : error.byte - 1,
-                              "not valid JSON: " + std::string(error.what()));
-  }
-  if (!json.is_object()) throw ReadError::atLine(fileName, 0, "expected a JSON object");
-  if (requireString(json, "format", "", fileName) != kFormat) {
+  const Json document = json::parseObject(text, fileName);
+  json::rejectUnknownKeys(document, "", {"format", "name", "model", "static_capture", "settings", "trials"},
+                          fileName);
+  if (requireString(document, "format", "", fileName) != kFormat) {
     throw ReadError::atLine(fileName, 0, std::string("format: expected '") + kFormat + "'");
   }
   Session session;
-  session.name = requireString(json, "name", "", fileName, false);
-  session.modelFile = requireString(json, "model", "", fileName);
-  session.staticCaptureFile = requireString(json, "static_capture", "", fileName, false);
-  session.settingsFile = requireString(json, "settings", "", fileName, false);
-  const auto trials = json.find("trials");
-  if (trials == json.end() || !trials->is_array()) {
+  session.name = requireString(document, "name", "", fileName, false);
+  session.modelFile = requireString(document, "model", "", fileName);
+  session.staticCaptureFile = requireString(document, "static_capture", "", fileName, false);
+  session.settingsFile = requireString(document, "settings", "", fileName, false);
+  const auto trials = document.find("trials");
+  if (trials == document.end() || !trials->is_array()) {
     throw ReadError::atLine(fileName, 0, "trials: expected an array");
   }
   for (std::size_t i = 0; i < trials->size(); ++i) {
     const Json& entry = (*trials)[i];
     const std::string where = "trials[" + std::to_string(i) + "].";
-    if (!entry.is_object()) throw ReadError::atLine(fileName, 0, where + ": expected an object");
+    if (!entry.is_object()) throw ReadError::atLine(fileName, 0, where.substr(0, where.size() - 1) + ": expected an object");
+    json::rejectUnknownKeys(entry, where.substr(0, where.size() - 1),
+                            {"name", "imu", "markers", "truth", "phases"}, fileName);
     SessionTrial trial;
     trial.name = requireString(entry, "name", where, fileName);
     const auto imu = entry.find("imu");

@@ -110,7 +110,6 @@ SessionWriteResult writeSimulatedSession(const model::PutterModelDocument& nomin
 
   model::PutterModelDocument truePutter = nominal;
   truePutter.model = perturbPutter(nominal.model, settings.putter, random());
-  truePutter.source["name"] = "true putter of the simulated session (perturbed nominal)";
   model::savePutterModel(folder / "model.json", nominal);
   model::savePutterModel(folder / "truth" / "putter_true.json", truePutter);
 

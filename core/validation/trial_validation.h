@@ -31,23 +31,9 @@
 #include "core/validation/metrics.h"
 #include "core/validation/resample.h"
 #include "core/validation/time_sync.h"
+#include "core/validation/validation_settings.h"
 
 namespace puttkin::validation {
-
-/// Every threshold of the validation (the "validation" section of the settings file).
-struct ValidationSettings {
-  MarkerReferenceOptions reference;
-  TimeSyncSettings sync;
-  ResampleOptions resample;
-  /// Baseline of the SP angular speed fed to the time sync, s (> 0): the rotation between
-  /// the frames this far apart (half before, half after) over its duration
-  /// (angularSpeed_rad_s(), marker_reference.h). Wider than one frame because a 4-marker plate
-  /// fit's orientation noise, differentiated frame to frame, drowns the stroke (time_sync.h).
-  /// Default 0.1, the best of 0.04-0.12 s on simulated trials (docs/VALIDATION.md); the
-  /// stroke's speed changes over tenths of a second, so 0.1 s smooths it little, and
-  /// symmetrically (no shift).
-  double syncSpeedBaseline_s = 0.1;
-};
 
 /// The reference side of a trial, independent of any pipeline.
 struct TrialReference {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -84,7 +85,7 @@ TEST(PutterModelJson, RoundTripKeepsTheModelAndEveryUnknownKey) {
   const PutterModelDocument reread = parsePutterModel(saved, "saved.json");
   expectSameModel(reread.model, document.model);
 
-  const Json& source = reread.source;
+  const Json source = Json::parse(reread.source);
   EXPECT_EQ(source["vendor"]["version"], 3);
   EXPECT_EQ(source["rows"][4]["measured_by"], "tape");
   EXPECT_EQ(source["sensors"][0]["serial"], "00B4");
@@ -216,6 +217,22 @@ TEST(PutterModelJson, SyntaxErrorsGiveTheByteOffset) {
   }
   EXPECT_THROW(parsePutterModel("{\"format\": 1e999}"), io::ReadError);
   EXPECT_THROW(parsePutterModel(""), io::ReadError);
+}
+
+TEST(PutterModelJson, ANumberBeyondTheDoublesNamesTheFileAndTheKey) {
+  std::string text = contentOf(kBladePutterFile);
+  const std::string key = "\"d_m\": ";
+  const std::size_t at = text.find(key, text.find("\"rows\""));
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t valueEnd = text.find_first_of(",}", at + key.size());
+  text.replace(at + key.size(), valueEnd - at - key.size(), "1e999");
+  try {
+    parsePutterModel(text, "model.json");
+    FAIL() << "no error";
+  } catch (const io::ReadError& error) {
+    EXPECT_EQ(error.file(), "model.json");
+    EXPECT_EQ(error.reason(), "rows[0].d_m: number out of range (1e999)");
+  }
 }
 
 TEST(PutterModelJson, AMissingFileIsAReadError) {

@@ -71,7 +71,7 @@ TEST(SessionFile, BadFilesNameTheKey) {
        "trials[0].imu.head: expected a string"},
       {R"({"format": "puttkin-session/1", "model": "m", "trials": [{"imu": {}}]})",
        "trials[0].name: missing"},
-      {"{\"format\": ", "not valid JSON"},
+      {"{\"format\": ", "JSON parse error"},
       {R"({"format": "puttkin-session/1", "model": "m", "trials": [{"name": "a", "imu": {"head": "h"}, "phases": {"top": 1}}]})",
        "trials[0].phases.top: unknown boundary"},
       {R"({"format": "puttkin-session/1", "model": "m", "trials": [{"name": "a", "imu": {"head": "h"}, "phases": {"top_s": "1"}}]})",
@@ -139,6 +139,39 @@ TEST(SimulatedSession, EveryWrittenFileReadsBackThroughTheReaders) {
     EXPECT_GT(truth["sync"]["offset_s"].get<double>(), 0.0);
   }
   std::filesystem::remove_all(folder);
+}
+
+TEST(SessionFile, AnUnknownKeyIsRefusedWithItsKeyPath) {
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"format": "puttkin-session/1", "model": "m", "trials": [], "setings": "s.json"})",
+       "setings: unknown key (expected format, name, model, static_capture, settings or trials)"},
+      {R"({"format": "puttkin-session/1", "model": "m", "trials": [{"name": "a", "imu": {"head": "h"}, "marker": "m.csv"}]})",
+       "trials[0].marker: unknown key (expected name, imu, markers, truth or phases)"},
+  };
+  for (const auto& [text, reason] : cases) {
+    try {
+      io::parseSession(text, "bad.json");
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const io::ReadError& error) {
+      EXPECT_EQ(error.reason(), reason);
+      EXPECT_EQ(error.file(), "bad.json");
+    }
+  }
+}
+
+TEST(SessionFile, ANumberBeyondTheDoublesNamesTheFileAndTheKey) {
+  try {
+    io::parseSession(
+        R"({"format": "puttkin-session/1", "model": "m", "trials": [{"name": "a", "imu": {"head": "h"}, "phases": {"top_s": 1e999}}]})",
+        "session.json");
+    ADD_FAILURE() << "accepted";
+  } catch (const io::ReadError& error) {
+    EXPECT_EQ(error.file(), "session.json");
+    EXPECT_EQ(error.reason(), "trials[0].phases.top_s: number out of range (1e999)");
+  }
+  const io::ReadError syntax =
+      test::readErrorOf([] { io::parseSession("{\"format\": oops}", "session.json"); });
+  EXPECT_EQ(syntax.byteOffset(), 11u) << "a syntax error keeps its byte offset";
 }
 
 }  // namespace

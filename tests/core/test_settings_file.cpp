@@ -108,12 +108,23 @@ void expectSameSettings(const io::AnalysisSettings& actual, const io::AnalysisSe
   PUTTKIN_EXPECT_SAME(validation.sync.minPeakMargin);
   PUTTKIN_EXPECT_SAME(validation.resample.maxGap_s);
   PUTTKIN_EXPECT_SAME(validation.syncSpeedBaseline_s);
+  PUTTKIN_EXPECT_SAME(metrics.restSpeed_m_s);
+  PUTTKIN_EXPECT_SAME(metrics.movingSpeed_m_s);
+  PUTTKIN_EXPECT_SAME(metrics.restNoiseMargin);
+  PUTTKIN_EXPECT_SAME(metrics.quietRestSpeed_m_s);
+  PUTTKIN_EXPECT_SAME(metrics.stopFitSamples);
+  PUTTKIN_EXPECT_SAME(metrics.noisySpeedMargin);
+  PUTTKIN_EXPECT_SAME(metrics.noisyDisplacementMargin);
+  PUTTKIN_EXPECT_SAME(metrics.noisyRestDisplacement_m);
+  PUTTKIN_EXPECT_SAME(metrics.impactLookback_samples);
+  PUTTKIN_EXPECT_SAME(metrics.impactFitSamples);
 #undef PUTTKIN_EXPECT_SAME
 }
 
 /// Keys the file holds: "format" and one leaf per field expectSameSettings() compares. A new
-/// field must be added there, in changedSettings() and in docs/SETTINGS.md.
-constexpr std::size_t kLeafCount = 69;
+/// field must be added there and in changedSettings() (docs/SETTINGS.md's key tables follow
+/// from the schema).
+constexpr std::size_t kLeafCount = 79;
 
 /// Valid settings with every field away from its default (values that need many digits
 /// where a double can hold them).
@@ -177,6 +188,16 @@ io::AnalysisSettings changedSettings() {
   s.validation.sync.minPeakMargin = 0.1;
   s.validation.resample.maxGap_s = 0.06;
   s.validation.syncSpeedBaseline_s = 0.06;
+  s.metrics.restSpeed_m_s = 0.02;
+  s.metrics.movingSpeed_m_s = 0.05;
+  s.metrics.restNoiseMargin = 20.0;
+  s.metrics.quietRestSpeed_m_s = 0.002;
+  s.metrics.stopFitSamples = 6;
+  s.metrics.noisySpeedMargin = 4.0;
+  s.metrics.noisyDisplacementMargin = 6.0;
+  s.metrics.noisyRestDisplacement_m = 0.002;
+  s.metrics.impactLookback_samples = 2;
+  s.metrics.impactFitSamples = 10;
   return s;
 }
 
@@ -395,7 +416,7 @@ TEST(SettingsFile, AnUnknownKeyIsAnErrorNamingIt) {
   expectReasons({
       {"typo at the top",
        {{"estimaton", Json::object()}},
-       "estimaton: unknown key (expected format, estimation or validation)"},
+       "estimaton: unknown key (expected format, estimation, validation or metrics)"},
       {"typo in a range",
        {{"estimation", {{"bounds", {{"beta_rad_s", {{"uper", 0.3}}}}}}}},
        "estimation.bounds.beta_rad_s.uper: unknown key (expected lower or upper)"},
@@ -474,10 +495,9 @@ TEST(SettingsFile, AWrongTypeNamesTheKey) {
   });
   EXPECT_EQ(reasonOf("[1, 2]"), "(top level): expected a JSON object");
   EXPECT_EQ(
-      reasonOf(R"({"format": "puttkin-settings/1", "estimation": {"standardBeta_rad_s": 1e999}})")
-          .rfind("JSON", 0),
-      0u)
-      << "a number past the doubles is refused by the JSON reader";
+      reasonOf(R"({"format": "puttkin-settings/1", "estimation": {"standardBeta_rad_s": 1e999}})"),
+      "estimation.standardBeta_rad_s: number out of range (1e999)")
+      << "a number past the doubles is refused by the JSON reader, naming its key";
 }
 
 TEST(SettingsFile, ASyntaxErrorGivesTheByteOffset) {
@@ -725,5 +745,74 @@ TEST(SettingsFile, TheExamplesInTheDocumentationAreCurrent) {
       << "the first example of docs/SETTINGS.md is the file of the defaults";
   for (const std::string& example : examples) {
     EXPECT_NO_THROW(io::parseSettings(example, "SETTINGS.md")) << example;
+  }
+}
+
+TEST(SettingsFile, TheMetricsSectionRoundTripsAndIsChecked) {
+  io::AnalysisSettings expected;
+  expected.metrics.restSpeed_m_s = 0.015;
+  expected.metrics.impactFitSamples = 8;
+  expectSameSettings(
+      io::parseSettings(fileWith(
+          {{"metrics", {{"restSpeed_m_s", 0.015}, {"impactFitSamples", 8}}}})),
+      expected);
+  const Json json = Json::parse(io::formatSettings({}));
+  EXPECT_EQ(json["metrics"]["movingSpeed_m_s"], 0.04) << "the defaults are unchanged";
+  EXPECT_EQ(json["metrics"]["stopFitSamples"], 5);
+  expectReasons({
+      {"moving below rest",
+       {{"metrics", {{"movingSpeed_m_s", 0.005}}}},
+       "metrics.movingSpeed_m_s: must exceed restSpeed_m_s (0.01), found 0.005"},
+      {"too few fit samples",
+       {{"metrics", {{"stopFitSamples", 2}}}},
+       "metrics.stopFitSamples: must be at least 3, found 2"},
+      {"impact fit of 4",
+       {{"metrics", {{"impactFitSamples", 4}}}},
+       "metrics.impactFitSamples: must be 0 or at least 6, found 4"},
+      {"typo",
+       {{"metrics", {{"restSpeed", 0.01}}}},
+       "metrics.restSpeed: unknown key (expected restSpeed_m_s, movingSpeed_m_s, "},
+  });
+}
+
+TEST(SettingsFile, AProblemNamesItsKeyPathAsData) {
+  io::AnalysisSettings settings;
+  settings.estimation.swing.height_m.lower = 0.2;
+  const auto problem = io::findSettingsProblem(settings);
+  ASSERT_TRUE(problem.has_value());
+  EXPECT_EQ(problem->keyPath, "estimation.swing.height_m");
+  EXPECT_EQ(problem->reason, "lower 0.2 is above upper 0.1");
+  EXPECT_FALSE(io::findSettingsProblem({}).has_value());
+  // The pipelines' own check is the same schema's, with keys relative to its section.
+  EXPECT_EQ(puttkin::estimation::findProblem(settings.estimation),
+            "swing.height_m: lower 0.2 is above upper 0.1");
+}
+
+TEST(SettingsFile, EveryFieldHasADescriptorWithAMeaning) {
+  const auto& schema = io::analysisSettingsSchema();
+  EXPECT_EQ(schema.fields.size() + 1, kLeafCount) << "one descriptor per key, besides format";
+  for (const auto& field : schema.fields) {
+    EXPECT_NE(std::string(field.description.meaning), "") << field.key;
+    EXPECT_NE(std::string(field.description.label), "") << field.key;
+  }
+}
+
+TEST(SettingsFile, TheKeyTablesOfTheDocumentationAreGeneratedFromTheSchema) {
+  const fs::path doc = fs::path(PUTTKIN_RESOURCES_DIR).parent_path() / "docs" / "SETTINGS.md";
+  const std::string text = contentOf(doc);
+  const std::string begin = "<!-- settings-keys:begin (generated by io::settingsKeyTables()) -->\n";
+  const std::string end = "<!-- settings-keys:end -->";
+  const std::size_t from = text.find(begin);
+  const std::size_t to = text.find(end);
+  ASSERT_NE(from, std::string::npos) << doc;
+  ASSERT_NE(to, std::string::npos) << doc;
+  const std::string section = text.substr(from + begin.size(), to - from - begin.size());
+  const std::string generated = io::settingsKeyTables();
+  if (section != generated) {
+    const fs::path current = fs::temp_directory_path() / "SETTINGS.keys.md";
+    std::ofstream(current) << generated;
+    ADD_FAILURE() << "docs/SETTINGS.md's key tables differ from the schema's; the current "
+                     "tables are in "
+                  << current << ": put them between the markers";
   }
 }

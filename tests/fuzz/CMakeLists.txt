@@ -1,8 +1,8 @@
-# One fuzz target per reader and one for the settings file. With PUTTKIN_BUILD_FUZZERS (clang)
-# they are libFuzzer programs (scripts/fuzz.sh runs them); in every other build they are
+# One fuzz target per reader and one each for the settings and session files. With
+# PUTTKIN_BUILD_FUZZERS (clang) they are libFuzzer programs (scripts/fuzz.sh runs them); in every other build they are
 # linked with a replay driver and ctest replays the seed corpus through them.
 set(PUTTKIN_FUZZ_TARGETS xsens_mt_manager xsens_dot numeric_table vicon_csv c3d detect_format
-                          settings_file)
+                          settings_file session_file)
 
 foreach(name IN LISTS PUTTKIN_FUZZ_TARGETS)
   if(PUTTKIN_BUILD_FUZZERS)

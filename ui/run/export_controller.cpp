@@ -33,7 +33,7 @@ bool ExportController::exportResults(const QString& folder) {
     return false;
   }
   try {
-    io::writeSessionOutputs(folder.toStdString(), analysed);
+    io::writeSessionOutputs(folder.toStdString(), analysed, document_->settings().metrics);
   } catch (const std::exception& error) {
     emit problem(tr("Export results"), QString::fromLocal8Bit(error.what()));
     return false;
@@ -60,6 +60,7 @@ bool ExportController::exportReport(const QString& pdfPath) {
   job.session = document_->session();
   job.sessionFile = document_->filePath().isEmpty() ? tr("(not saved)") : document_->filePath();
   job.model = document_->model();
+  job.metricSettings = document_->settings().metrics;
   job.pdfPath = pdfPath;
   reportPath_ = pdfPath;
   for (const TrialState& state : document_->trials()) {

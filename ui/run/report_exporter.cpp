@@ -50,7 +50,7 @@ bool ReportExporter::start(ReportJob job) {
       for (const auto& trial : job.trials) trials.push_back(trial.get());
       const analysis::ReportDocument document =
           analysis::buildSessionReport(analysis::sessionReportInput(
-              job.session, job.sessionFile.toStdString(), job.model, trials));
+              job.session, job.sessionFile.toStdString(), job.model, trials, job.metricSettings));
       RunControl control;
       control.cancel = &shared->cancel;
       const auto sections = static_cast<int>(document.sections.size());

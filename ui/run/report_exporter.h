@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/analysis/stroke_metrics.h"
 #include "core/analysis/trial_analysis.h"
 #include "core/model/putter_model.h"
 #include "core/session/session_file.h"
@@ -23,6 +24,7 @@ struct ReportJob {
   QString sessionFile;
   model::PutterModel model;
   std::vector<std::shared_ptr<const analysis::TrialAnalysis>> trials;  ///< analysed ones
+  analysis::StrokeMetricsSettings metricSettings;  ///< the session's "metrics" settings
   QString pdfPath;
 };
 

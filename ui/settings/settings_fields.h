@@ -1,13 +1,8 @@
 #pragma once
-// The one table of the settings panel's fields: every key of the settings file
-// (docs/SETTINGS.md) with its group, its short label, unit and editor limits, a short meaning
-// for the tooltip, and how to read and write it on an io::AnalysisSettings. The panel builds
-// its widgets, its reset, its "differs from the default" marks and its comparisons from this
-// table alone, so a field is added in one place.
-//
-// The key of a field is the member path spelled out in C++ ("estimation.swing.height_m.upper"),
-// made by the same expression that accesses it, so key and accessor cannot drift apart. The
-// file's keys are the C++ field names (docs/SETTINGS.md), so it is also the file's key path.
+// The settings panel's rows, made from the settings file's schema (io::analysisSettingsSchema(),
+// core/common/settings_schema.h) with no per-field code: one row per field, in file order,
+// grouped and captioned as the schema declares, with the editor's kind, limits and format
+// derived from the field's kind, range and step. A setting added to the schema appears here.
 //
 // No Qt here: plain data over core types. Threads: the table is built once, on first use
 // (thread-safe static), and is immutable afterwards.
@@ -17,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/common/settings_schema.h"
 #include "core/session/settings_file.h"
 
 namespace puttkin::ui {
@@ -26,30 +22,14 @@ enum class FieldKind {
   Number,   ///< a double; number()/setNumber()
   Integer,  ///< an int or a count, carried as a whole double; number()/setNumber()
   Toggle,   ///< a bool ("enabled"), carried as 0 or 1; number()/setNumber()
-  Choice,   ///< an enum, carried as its underlying int; number()/setNumber(); see choices
+  Choice,   ///< an enum, carried as its underlying int; number()/setNumber(); see choices()
   Text,     ///< a string; text()/setText()
 };
 
-/// One value of an enum field: the enum's underlying value and the file's string for it.
-struct ChoiceOption {
-  int value = 0;
-  const char* fileName = "";
-};
-
-/// Reads and writes one field of io::AnalysisSettings. Number-like kinds fill
-/// number/setNumber, Text fills text/setText; the other pair is null.
-struct FieldAccess {
-  const char* key = "";
-  double (*number)(const io::AnalysisSettings&) = nullptr;
-  void (*setNumber)(io::AnalysisSettings&, double) = nullptr;
-  std::string (*text)(const io::AnalysisSettings&) = nullptr;
-  void (*setText)(io::AnalysisSettings&, const std::string&) = nullptr;
-};
-
-/// Limits and format of a numeric editor. minimum/maximum are what the editor accepts (the
-/// documented range where it has a closed end; an open end such as "> 0" is left to the
-/// settings check). decimals: digits shown after the point when they show the value exactly
-/// (otherwise the shortest exact form is shown); step: one arrow press.
+/// Limits and format of a numeric editor. minimum/maximum are what the editor accepts: a
+/// range's ends, open or closed (the settings check says whether the end itself is valid),
+/// otherwise wide enough for any sensible value; decimals: digits shown after the point when
+/// they show the value exactly (those of the step); step: one arrow press.
 struct NumberFormat {
   double minimum = 0.0;
   double maximum = 0.0;
@@ -57,25 +37,35 @@ struct NumberFormat {
   double step = 0.01;
 };
 
+using SchemaField = settings::Field<io::AnalysisSettings>;
+
+/// One row of the panel: a field of the schema and how the panel shows it.
 struct SettingsField {
-  FieldAccess access;
+  const SchemaField* descriptor = nullptr;
   FieldKind kind = FieldKind::Number;
   std::size_t group = 0;  ///< index into SettingsFieldTable::groups
-  /// Heading of the rows that belong together ("gravity norm" over "lower" and "upper");
-  /// empty for a row of its own. A Toggle shows it as its checkbox's text.
-  const char* caption = "";
-  const char* label = "";             ///< short row label ("lower", "upper", "tolerance")
-  const char* unit = "";              ///< the file's unit as a suffix ("rad/s"); empty for none
-  NumberFormat format;                ///< Number and Integer only
-  std::vector<ChoiceOption> choices;  ///< Choice only, in the order shown
-  const char* meaning = "";           ///< one or two sentences for the tooltip
+  std::string unit;       ///< the unit as a person reads it ("m/s\u00b2"); empty for none
+  NumberFormat format;    ///< Number and Integer only
 
-  const char* key() const { return access.key; }
+  const std::string& key() const { return descriptor->key; }
+  /// Heading of the rows that belong together ("gravity norm"); empty for a row of its own. A
+  /// Toggle shows it as its checkbox's text.
+  const std::string& caption() const { return descriptor->caption; }
+  std::string label() const { return descriptor->description.label; }
+  std::string meaning() const { return descriptor->description.meaning; }
+  const std::vector<settings::ChoiceName>& choices() const { return descriptor->choices; }
+
+  double number(const io::AnalysisSettings& s) const { return descriptor->number(s); }
+  void setNumber(io::AnalysisSettings& s, double value) const { descriptor->setNumber(s, value); }
+  std::string text(const io::AnalysisSettings& s) const { return descriptor->text(s); }
+  void setText(io::AnalysisSettings& s, const std::string& value) const {
+    descriptor->setText(s, value);
+  }
 };
 
 struct SettingsFieldTable {
   std::vector<std::string> groups;    ///< group titles, in panel order
-  std::vector<SettingsField> fields;  ///< grouped, in panel order
+  std::vector<SettingsField> fields;  ///< in file order (each group's rows together)
 };
 
 /// The table (built on first use).
@@ -84,8 +74,7 @@ const SettingsFieldTable& settingsFieldTable();
 /// The field with this file key path ("estimation.bounds.beta_rad_s.lower"), or nullptr.
 const SettingsField* findSettingsField(std::string_view key);
 
-/// True when every field of the table has the same value in `a` and `b` (doubles compared
-/// exactly).
+/// True when every field has the same value in `a` and `b` (doubles compared exactly).
 bool sameSettings(const io::AnalysisSettings& a, const io::AnalysisSettings& b);
 
 /// True when the field has the same value in `a` and `b`.
@@ -95,12 +84,5 @@ bool sameValue(const SettingsField& field, const io::AnalysisSettings& a,
 /// Copies the field's value from `from` into `to`.
 void copyValue(const SettingsField& field, const io::AnalysisSettings& from,
                io::AnalysisSettings& to);
-
-/// The first band of the table (a pair of keys "X.lower", "X.upper") whose lower is above its
-/// upper, as "X: lower 0.6 is above upper 0.5" (the file's wording); empty when none is.
-std::string findInvertedBand(const io::AnalysisSettings& settings);
-
-/// The file's string for an enum field's value, or nullptr when it has none.
-const char* choiceName(const SettingsField& field, int value);
 
 }  // namespace puttkin::ui

@@ -29,11 +29,11 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
-#include "core/estimation/pipeline_settings.h"
 #include "core/io/atomic_file.h"
 #include "core/io/read_error.h"
 #include "ui/settings/settings_fields.h"
@@ -180,55 +180,28 @@ class ChoiceBox : public QComboBox {
   }
 };
 
-/// The first problem of `settings` as "key.path: reason", or empty. findProblem() first
-/// (the pipelines' own check), then any inverted band, then the file's range checks, which
-/// formatSettings() makes before writing: exactly what saving would refuse, so the panel
-/// never calls valid what the file cannot hold (the phases' and the validation's ranges are
-/// checked nowhere else).
-QString findSettingsProblem(const io::AnalysisSettings& settings) {
-  const std::string estimationProblem = estimation::findProblem(settings.estimation);
-  if (!estimationProblem.empty()) return fromStd("estimation." + estimationProblem);
-  const std::string invertedBand = findInvertedBand(settings);
-  if (!invertedBand.empty()) return fromStd(invertedBand);
-  try {
-    io::formatSettings(settings);
-  } catch (const std::invalid_argument& error) {
-    const QString text = QString::fromUtf8(error.what());
-    const QString prefix = QStringLiteral("settings: ");
-    return text.startsWith(prefix) ? text.mid(prefix.size()) : text;
-  }
-  return {};
-}
-
-/// The key path a problem text names ("estimation.swing.height_m" of
-/// "estimation.swing.height_m: lower must be < upper"); the fields under it are marked.
-QString problemKey(const QString& problem) {
-  const int colon = problem.indexOf(QStringLiteral(": "));
-  return colon < 0 ? QString() : problem.left(colon);
-}
-
-bool keyIsUnder(const char* key, const QString& path) {
-  const QString fieldKey = QLatin1String(key);
+bool keyIsUnder(const std::string& key, const QString& path) {
+  const QString fieldKey = fromStd(key);
   return !path.isEmpty() && (fieldKey == path || fieldKey.startsWith(path + QLatin1Char('.')));
 }
 
 QString unitSuffix(const SettingsField& field) {
-  return *field.unit == '\0' ? QString() : QStringLiteral(" ") + QString::fromUtf8(field.unit);
+  return field.unit.empty() ? QString() : QStringLiteral(" ") + fromStd(field.unit);
 }
 
 /// The field's value in `settings` as a person reads it: "0.1 rad/s", "on", "plate-only".
 QString valueText(const SettingsField& field, const io::AnalysisSettings& settings) {
   switch (field.kind) {
     case FieldKind::Number:
-    case FieldKind::Integer: return shortestText(field.access.number(settings)) + unitSuffix(field);
+    case FieldKind::Integer: return shortestText(field.number(settings)) + unitSuffix(field);
     case FieldKind::Toggle:
-      return field.access.number(settings) != 0.0 ? QStringLiteral("on") : QStringLiteral("off");
+      return field.number(settings) != 0.0 ? QStringLiteral("on") : QStringLiteral("off");
     case FieldKind::Choice: {
-      const char* name = choiceName(field, static_cast<int>(field.access.number(settings)));
+      const char* name = field.descriptor->choiceName(static_cast<int>(field.number(settings)));
       return QString::fromUtf8(name == nullptr ? "?" : name);
     }
     case FieldKind::Text:
-      return QLatin1Char('"') + fromStd(field.access.text(settings)) + QLatin1Char('"');
+      return QLatin1Char('"') + fromStd(field.text(settings)) + QLatin1Char('"');
   }
   return {};
 }
@@ -236,8 +209,7 @@ QString valueText(const SettingsField& field, const io::AnalysisSettings& settin
 QString toolTipOf(const SettingsField& field) {
   static const io::AnalysisSettings defaults;
   return QStringLiteral("<b>%1</b><br>%2<br><i>Default: %3</i>")
-      .arg(QString::fromUtf8(field.key()).toHtmlEscaped(),
-           QString::fromUtf8(field.meaning).toHtmlEscaped(),
+      .arg(fromStd(field.key()).toHtmlEscaped(), fromStd(field.meaning()).toHtmlEscaped(),
            valueText(field, defaults).toHtmlEscaped());
 }
 
@@ -405,8 +377,8 @@ bool SettingsPanel::setString(const QString& key, const QString& value) {
     return true;
   }
   if (field->kind != FieldKind::Choice) return false;
-  for (const ChoiceOption& choice : field->choices) {
-    if (value == QLatin1String(choice.fileName)) {
+  for (const settings::ChoiceName& choice : field->choices()) {
+    if (value == QLatin1String(choice.name)) {
       commitNumber(row, choice.value);
       return true;
     }
@@ -527,7 +499,7 @@ void SettingsPanel::buildWidgets() {
     row.field = &field;
     QGridLayout* grid = groupSections[field.group].grid;
     const int gridRow = grid->rowCount();
-    const QString fieldCaption = QString::fromUtf8(field.caption);
+    const QString fieldCaption = fromStd(field.caption());
     const bool newCaption = field.group != previousGroup || fieldCaption != caption;
     if (newCaption) switchRow = -1;
     previousGroup = field.group;
@@ -544,7 +516,7 @@ void SettingsPanel::buildWidgets() {
       if (newCaption && !caption.isEmpty()) {
         grid->addWidget(new QLabel(caption, grid->parentWidget()), grid->rowCount(), 0, 1, 2);
       }
-      auto* label = new QLabel(QString::fromUtf8(field.label), grid->parentWidget());
+      auto* label = new QLabel(fromStd(field.label()), grid->parentWidget());
       label->setIndent(caption.isEmpty() ? 0 : 14);
       label->setToolTip(row.editor->toolTip());
       label->setBuddy(row.editor);
@@ -583,8 +555,8 @@ QWidget* SettingsPanel::createEditor(std::size_t row) {
       return spinBox;
     }
     case FieldKind::Toggle: {
-      const char* text = *field.caption == '\0' ? field.label : field.caption;
-      return new QCheckBox(QString::fromUtf8(text), this);
+      return new QCheckBox(fromStd(field.caption().empty() ? field.label() : field.caption()),
+                           this);
     }
     case FieldKind::Choice: {
       auto* comboBox = new ChoiceBox(this);
@@ -592,8 +564,8 @@ QWidget* SettingsPanel::createEditor(std::size_t row) {
       // "plate-then-whole-putter" alone would make the panel wider than its dock.
       comboBox->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
       comboBox->setMinimumContentsLength(8);
-      for (const ChoiceOption& choice : field.choices) {
-        comboBox->addItem(QString::fromUtf8(choice.fileName), choice.value);
+      for (const settings::ChoiceName& choice : field.choices()) {
+        comboBox->addItem(QString::fromUtf8(choice.name), choice.value);
       }
       return comboBox;
     }
@@ -636,8 +608,8 @@ void SettingsPanel::connectEditor(std::size_t row) {
 void SettingsPanel::commitNumber(std::size_t row, double value) {
   const SettingsField& field = *rows_[row].field;
   io::AnalysisSettings after = settings_;
-  field.access.setNumber(after, value);
-  const QString key = QString::fromUtf8(field.key());
+  field.setNumber(after, value);
+  const QString key = fromStd(field.key());
   QString text;
   int mergeId = kNoMerge;
   if (field.kind == FieldKind::Toggle) {
@@ -654,8 +626,8 @@ void SettingsPanel::commitNumber(std::size_t row, double value) {
 void SettingsPanel::commitText(std::size_t row, const QString& text) {
   const SettingsField& field = *rows_[row].field;
   io::AnalysisSettings after = settings_;
-  field.access.setText(after, text.toStdString());
-  pushChange(after, tr("Set %1 to %2").arg(QString::fromUtf8(field.key()), valueText(field, after)),
+  field.setText(after, text.toStdString());
+  pushChange(after, tr("Set %1 to %2").arg(fromStd(field.key()), valueText(field, after)),
              kMergeIdBase + static_cast<int>(row));
 }
 
@@ -679,10 +651,12 @@ void SettingsPanel::applySettings(const io::AnalysisSettings& settings) {
 }
 
 void SettingsPanel::refreshWidgets() {
-  problem_ = findSettingsProblem(settings_);
+  // Exactly what saving would refuse; its key path marks the rows under it.
+  const std::optional<settings::Problem> problem = io::findSettingsProblem(settings_);
+  problem_ = problem ? fromStd(problem->text()) : QString();
   problemLabel_->setText(problem_);
   problemLabel_->setVisible(!problem_.isEmpty());
-  const QString problemPath = problemKey(problem_);
+  const QString problemPath = problem ? fromStd(problem->keyPath) : QString();
   for (const FieldRow& row : rows_) refreshRow(row, keyIsUnder(row.field->key(), problemPath));
 
   const io::AnalysisSettings defaults;
@@ -706,20 +680,20 @@ void SettingsPanel::refreshRow(const FieldRow& row, bool hasProblem) {
     switch (field.kind) {
       case FieldKind::Number:
       case FieldKind::Integer:
-        static_cast<NumberSpinBox*>(row.editor)->showValue(field.access.number(settings_));
+        static_cast<NumberSpinBox*>(row.editor)->showValue(field.number(settings_));
         break;
       case FieldKind::Toggle:
-        static_cast<QCheckBox*>(row.editor)->setChecked(field.access.number(settings_) != 0.0);
+        static_cast<QCheckBox*>(row.editor)->setChecked(field.number(settings_) != 0.0);
         break;
       case FieldKind::Choice: {
         auto* comboBox = static_cast<QComboBox*>(row.editor);
         comboBox->setCurrentIndex(
-            comboBox->findData(static_cast<int>(field.access.number(settings_))));
+            comboBox->findData(static_cast<int>(field.number(settings_))));
         break;
       }
       case FieldKind::Text: {
         auto* lineEdit = static_cast<QLineEdit*>(row.editor);
-        const QString text = fromStd(field.access.text(settings_));
+        const QString text = fromStd(field.text(settings_));
         if (lineEdit->text() != text) lineEdit->setText(text);
         break;
       }
@@ -740,7 +714,7 @@ void SettingsPanel::refreshRow(const FieldRow& row, bool hasProblem) {
 
   if (row.switchRow >= 0) {
     const FieldRow& switchRow = rows_[static_cast<std::size_t>(row.switchRow)];
-    const bool on = switchRow.field->access.number(settings_) != 0.0;
+    const bool on = switchRow.field->number(settings_) != 0.0;
     row.label->setEnabled(on);
     row.editor->setEnabled(on);
   }

@@ -3,8 +3,9 @@
 // collapsible groups inside a scroll area, sized for a dock about 360 px wide. Values are
 // shown and typed in the file's own units. Every user edit, reset and load is one command on
 // the main window's undo stack; a red line at the top says what is wrong with the current
-// settings (estimation::findProblem, inverted bands, then the file's own range checks), while
-// the value stays as typed. The widgets come from the field table (settings_fields.h).
+// settings (io::findSettingsProblem: what saving would refuse) and the rows under its key
+// path turn red, while the value stays as typed. The widgets come from the settings schema
+// through the field table (settings_fields.h), with no per-field code.
 //
 // Threads: GUI thread only.
 
