@@ -526,9 +526,8 @@ settings::Schema<StrokeMetricsSettings> buildSettingsSchema() {
         {"noise margin", "", positive, 1.0,
          "A rest is quiet when this times its RMS speed is below `restSpeed_m_s`: the events "
          "are then fitted to the stop's own shape."});
-  b.add(PUTTKIN_SETTING(quietRestSpeed_m_s),
-        {"quiet fit from", "m/s", positive, 0.0005,
-         "The quiet fit starts at this speed at least."});
+  b.add(PUTTKIN_SETTING(quietRestSpeed_m_s), {"quiet fit from", "m/s", positive, 0.0005,
+                                              "The quiet fit starts at this speed at least."});
   b.add(PUTTKIN_SETTING(stopFitSamples),
         {"fit samples", "", Range::atLeast(3.0), 1.0,
          "Samples the quiet and the noisy fits need at least; fewer falls back to the "

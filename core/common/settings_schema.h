@@ -248,11 +248,10 @@ class SchemaBuilder {
       schema_.fields.push_back(std::move(outer));
     }
     for (const Rule<Inner>& rule : inner.rules) {
-      schema_.rules.push_back({joinKey(key, rule.keyPath), rule.description,
-                               [member, reason = rule.reason](const S& s) {
-                                 return reason(s.*member);
-                               },
-                               fieldOffset + rule.position});
+      schema_.rules.push_back(
+          {joinKey(key, rule.keyPath), rule.description,
+           [member, reason = rule.reason](const S& s) { return reason(s.*member); },
+           fieldOffset + rule.position});
     }
     caption_.clear();
   }
@@ -267,8 +266,10 @@ class SchemaBuilder {
 /// The key path and its accessor for SchemaBuilder::add: `PUTTKIN_SETTING(bounds.beta_rad_s)`
 /// is the key "bounds.beta_rad_s" and the member `s.bounds.beta_rad_s`, spelled once so the
 /// two cannot differ (the file's keys are the C++ member names).
-#define PUTTKIN_SETTING(path) \
-  #path, [](auto& s) -> auto& { return s.path; }
+#define PUTTKIN_SETTING(path)   \
+#path, [](auto& s) -> auto& { \
+    return s.path;              \
+  }
 
 /// The problem of one field's value, or nothing: a number that is not finite or outside its
 /// range, a whole number outside its range, an enum value without a name.

@@ -138,61 +138,66 @@ settings::Schema<PipelineSettings> buildSchema() {
   b.group("bounds", "Parameter bounds",
           "`ParameterBounds`: bounds of the optimised parameters, the same for every IMU; each "
           "bias bound applies to every axis.");
-  addValueRange(b, "bounds.beta_rad_s",
-                [](auto& s) -> auto& { return s.bounds.beta_rad_s; }, "beta bounds", kRadPerS,
-                0.01, "Lowest Madgwick gain the optimiser may choose (0: gyro integration alone).",
-                "Highest Madgwick gain the optimiser may choose.");
+  addValueRange(
+      b, "bounds.beta_rad_s", [](auto& s) -> auto& { return s.bounds.beta_rad_s; }, "beta bounds",
+      kRadPerS, 0.01, "Lowest Madgwick gain the optimiser may choose (0: gyro integration alone).",
+      "Highest Madgwick gain the optimiser may choose.");
   b.rule("bounds.beta_rad_s", "lower >= 0",
          [](const PipelineSettings& s) -> std::optional<std::string> {
            if (s.bounds.beta_rad_s.lower < 0.0) return std::string("beta must be >= 0");
            return std::nullopt;
          });
-  addValueRange(b, "bounds.gyroBias_rad_s",
-                [](auto& s) -> auto& { return s.bounds.gyroBias_rad_s; },
-                "gyro bias (per axis)", kRadPerS, 0.001,
-                "Lowest gyroscope bias per axis the optimiser may choose.",
-                "Highest gyroscope bias per axis: room for a poor sensor without trading a large "
-                "bias for the objective.");
-  addValueRange(b, "bounds.accBias_m_s2",
-                [](auto& s) -> auto& { return s.bounds.accBias_m_s2; },
-                "accelerometer bias (per axis)", kMPerS2, 0.01,
-                "Lowest accelerometer bias per axis the optimiser may choose.",
-                "Highest accelerometer bias per axis.");
+  addValueRange(
+      b, "bounds.gyroBias_rad_s", [](auto& s) -> auto& { return s.bounds.gyroBias_rad_s; },
+      "gyro bias (per axis)", kRadPerS, 0.001,
+      "Lowest gyroscope bias per axis the optimiser may choose.",
+      "Highest gyroscope bias per axis: room for a poor sensor without trading a large "
+      "bias for the objective.");
+  addValueRange(
+      b, "bounds.accBias_m_s2", [](auto& s) -> auto& { return s.bounds.accBias_m_s2; },
+      "accelerometer bias (per axis)", kMPerS2, 0.01,
+      "Lowest accelerometer bias per axis the optimiser may choose.",
+      "Highest accelerometer bias per axis.");
 
   b.group("staticPhases", "Static-phase constraints",
           "`StaticPhaseConstraints`: applied to each IMU in each static window (before and "
           "after the swing). The ranges are checked also when a constraint is disabled.");
-  addBand(b, "staticPhases.gravityNorm_m_s2",
-          [](auto& s) -> auto& { return s.staticPhases.gravityNorm_m_s2; }, "gravity norm",
-          kMPerS2, true, 0.001,
-          "|mean(f) - b_a| over each static window lies in the band: the bias-corrected specific "
-          "force is gravity.",
-          "Lower end of the gravity band.",
-          "Upper end of the gravity band; on the window mean, since per-sample noise alone "
-          "would leave the band.");
-  addTolerance(b, "staticPhases.meanAcceleration_m_s2",
-               [](auto& s) -> auto& { return s.staticPhases.meanAcceleration_m_s2; },
-               "mean acceleration", kMPerS2, 0.001,
-               "|mean gravity-free acceleration| over each static window is at most the "
-               "tolerance (the thesis' equality = 0).",
-               "Tolerance of the mean acceleration: ten times the noise of a 1-s mean.");
-  addTolerance(b, "staticPhases.meanVelocity_m_s",
-               [](auto& s) -> auto& { return s.staticPhases.meanVelocity_m_s; }, "mean velocity",
-               kMPerS, 0.0001,
-               "|mean velocity| over each static window is at most the tolerance (the thesis' "
-               "equality = 0).",
-               "Tolerance of the mean velocity.");
-  addBand(b, "staticPhases.speed_m_s", [](auto& s) -> auto& { return s.staticPhases.speed_m_s; },
-          "speed", kMPerS, true, 0.0005,
-          "The speed |v| of every sample of each static window lies in the band.",
-          "Lower end of the speed band; any speed meets 0.", "Upper end of the speed band.");
+  addBand(
+      b, "staticPhases.gravityNorm_m_s2",
+      [](auto& s) -> auto& { return s.staticPhases.gravityNorm_m_s2; }, "gravity norm", kMPerS2,
+      true, 0.001,
+      "|mean(f) - b_a| over each static window lies in the band: the bias-corrected specific "
+      "force is gravity.",
+      "Lower end of the gravity band.",
+      "Upper end of the gravity band; on the window mean, since per-sample noise alone "
+      "would leave the band.");
+  addTolerance(
+      b, "staticPhases.meanAcceleration_m_s2",
+      [](auto& s) -> auto& { return s.staticPhases.meanAcceleration_m_s2; }, "mean acceleration",
+      kMPerS2, 0.001,
+      "|mean gravity-free acceleration| over each static window is at most the "
+      "tolerance (the thesis' equality = 0).",
+      "Tolerance of the mean acceleration: ten times the noise of a 1-s mean.");
+  addTolerance(
+      b, "staticPhases.meanVelocity_m_s",
+      [](auto& s) -> auto& { return s.staticPhases.meanVelocity_m_s; }, "mean velocity", kMPerS,
+      0.0001,
+      "|mean velocity| over each static window is at most the tolerance (the thesis' "
+      "equality = 0).",
+      "Tolerance of the mean velocity.");
+  addBand(
+      b, "staticPhases.speed_m_s", [](auto& s) -> auto& { return s.staticPhases.speed_m_s; },
+      "speed", kMPerS, true, 0.0005,
+      "The speed |v| of every sample of each static window lies in the band.",
+      "Lower end of the speed band; any speed meets 0.", "Upper end of the speed band.");
 
   b.group("swing", "Swing constraint", "`SwingPhaseConstraints`: applied over the swing.");
-  addBand(b, "swing.height_m", [](auto& s) -> auto& { return s.swing.height_m; }, "height",
-          kMetre, false, 0.005,
-          "The height of `sensor` above its mean height in the first static window (navigation "
-          "z, up) lies in the band at every swing sample.",
-          "Lower end of the height band (may be negative).", "Upper end of the height band.");
+  addBand(
+      b, "swing.height_m", [](auto& s) -> auto& { return s.swing.height_m; }, "height", kMetre,
+      false, 0.005,
+      "The height of `sensor` above its mean height in the first static window (navigation "
+      "z, up) lies in the band at every swing sample.",
+      "Lower end of the height band (may be negative).", "Upper end of the height band.");
   b.add(PUTTKIN_SETTING(swing.sensor),
         {"sensor", "", Range::any(), 0.0, "The model sensor the height band applies to."});
   b.rule("swing.sensor", "not empty", [](const PipelineSettings& s) -> std::optional<std::string> {
@@ -287,8 +292,7 @@ settings::Schema<PipelineSettings> buildSchema() {
          "Sensor residuals from one sample before the impact to this long after it get a Huber "
          "loss: the head's ring is not motion."});
   b.add(PUTTKIN_SETTING(fused.impactHuberScale),
-        {"Huber scale", "sigmas", positive, 0.5,
-         "Where the impact's Huber loss turns linear."});
+        {"Huber scale", "sigmas", positive, 0.5, "Where the impact's Huber loss turns linear."});
   b.add(PUTTKIN_SETTING(fused.maxIterations),
         {"max iterations", "", positive, 10.0, "Ceres iterations at most."});
   b.add(PUTTKIN_SETTING(fused.functionTolerance),

@@ -65,11 +65,10 @@ Json parseObject(std::string_view text, const std::string& fileName) {
   KeyPathTracker tracker;
   Json document;
   try {
-    document = Json::parse(
-        text.begin(), text.end(),
-        [&tracker](int, Json::parse_event_t event, Json& parsed) {
-          return tracker.onEvent(event, parsed);
-        });
+    document = Json::parse(text.begin(), text.end(),
+                           [&tracker](int, Json::parse_event_t event, Json& parsed) {
+                             return tracker.onEvent(event, parsed);
+                           });
   } catch (const Json::parse_error& error) {
     // nlohmann counts bytes from 1 (the byte it stopped at); ReadError counts from 0.
     const std::size_t offset = error.byte > 0 ? error.byte - 1 : 0;
@@ -78,9 +77,9 @@ Json parseObject(std::string_view text, const std::string& fileName) {
     if (start != std::string::npos) reason = reason.substr(start);
     throw ReadError::atOffset(fileName, offset, "JSON " + reason);
   } catch (const Json::out_of_range& error) {
-    throw ReadError::atLine(fileName, 0,
-                            tracker.path() + ": number out of range (" +
-                                overflowingNumber(error.what()) + ")");
+    throw ReadError::atLine(
+        fileName, 0,
+        tracker.path() + ": number out of range (" + overflowingNumber(error.what()) + ")");
   } catch (const Json::exception& error) {
     throw ReadError::atLine(fileName, 0, tracker.path() + ": JSON " + error.what());
   }
@@ -114,9 +113,8 @@ void rejectUnknownKeys(const Json& object, const std::string& path,
                        const std::vector<std::string>& known, const std::string& fileName) {
   for (auto it = object.begin(); it != object.end(); ++it) {
     if (std::find(known.begin(), known.end(), it.key()) == known.end()) {
-      throw ReadError::atLine(fileName, 0,
-                              join(path, it.key()) + ": unknown key (expected " +
-                                  listText(known) + ")");
+      throw ReadError::atLine(
+          fileName, 0, join(path, it.key()) + ": unknown key (expected " + listText(known) + ")");
     }
   }
 }

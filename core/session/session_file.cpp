@@ -70,8 +70,8 @@ std::filesystem::path Session::resolve(const std::filesystem::path& path) const 
 
 Session parseSession(std::string_view text, const std::string& fileName) {
   const Json document = json::parseObject(text, fileName);
-  json::rejectUnknownKeys(document, "", {"format", "name", "model", "static_capture", "settings", "trials"},
-                          fileName);
+  json::rejectUnknownKeys(
+      document, "", {"format", "name", "model", "static_capture", "settings", "trials"}, fileName);
   if (requireString(document, "format", "", fileName) != kFormat) {
     throw ReadError::atLine(fileName, 0, std::string("format: expected '") + kFormat + "'");
   }
@@ -87,7 +87,9 @@ Session parseSession(std::string_view text, const std::string& fileName) {
   for (std::size_t i = 0; i < trials->size(); ++i) {
     const Json& entry = (*trials)[i];
     const std::string where = "trials[" + std::to_string(i) + "].";
-    if (!entry.is_object()) throw ReadError::atLine(fileName, 0, where.substr(0, where.size() - 1) + ": expected an object");
+    if (!entry.is_object())
+      throw ReadError::atLine(fileName, 0,
+                              where.substr(0, where.size() - 1) + ": expected an object");
     json::rejectUnknownKeys(entry, where.substr(0, where.size() - 1),
                             {"name", "imu", "markers", "truth", "phases"}, fileName);
     SessionTrial trial;

@@ -752,10 +752,9 @@ TEST(SettingsFile, TheMetricsSectionRoundTripsAndIsChecked) {
   io::AnalysisSettings expected;
   expected.metrics.restSpeed_m_s = 0.015;
   expected.metrics.impactFitSamples = 8;
-  expectSameSettings(
-      io::parseSettings(fileWith(
-          {{"metrics", {{"restSpeed_m_s", 0.015}, {"impactFitSamples", 8}}}})),
-      expected);
+  expectSameSettings(io::parseSettings(fileWith(
+                         {{"metrics", {{"restSpeed_m_s", 0.015}, {"impactFitSamples", 8}}}})),
+                     expected);
   const Json json = Json::parse(io::formatSettings({}));
   EXPECT_EQ(json["metrics"]["movingSpeed_m_s"], 0.04) << "the defaults are unchanged";
   EXPECT_EQ(json["metrics"]["stopFitSamples"], 5);

@@ -432,7 +432,8 @@ TEST(StrokeMetrics, RefusesUnusableInput) {
   EXPECT_THROW(computeStrokeMetrics(putter(), phases, good, inverted), std::invalid_argument);
   StrokeMetricsSettings noQuietLevel;
   noQuietLevel.quietRestSpeed_m_s = 0.0;  // a level no speed is below
-  EXPECT_TRUE(has(refusalOf(phases, good, putter(), noQuietLevel), "quietRestSpeed_m_s: must be > 0"));
+  EXPECT_TRUE(
+      has(refusalOf(phases, good, putter(), noQuietLevel), "quietRestSpeed_m_s: must be > 0"));
   StrokeMetricsSettings twoSamples;
   twoSamples.stopFitSamples = 2;
   EXPECT_TRUE(has(refusalOf(phases, good, putter(), twoSamples), "stopFitSamples"));

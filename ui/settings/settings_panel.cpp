@@ -687,8 +687,7 @@ void SettingsPanel::refreshRow(const FieldRow& row, bool hasProblem) {
         break;
       case FieldKind::Choice: {
         auto* comboBox = static_cast<QComboBox*>(row.editor);
-        comboBox->setCurrentIndex(
-            comboBox->findData(static_cast<int>(field.number(settings_))));
+        comboBox->setCurrentIndex(comboBox->findData(static_cast<int>(field.number(settings_))));
         break;
       }
       case FieldKind::Text: {
