@@ -26,6 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace io = puttkin::io;
+namespace analysis = puttkin::analysis;
 using puttkin::estimation::GyroIntegration;
 using puttkin::validation::ReferenceMode;
 using Json = nlohmann::ordered_json;
@@ -38,7 +39,7 @@ std::string contentOf(const fs::path& path) {
 }
 
 /// Every field of the two settings equal, exactly (the file keeps every double).
-void expectSameSettings(const io::AnalysisSettings& actual, const io::AnalysisSettings& expected) {
+void expectSameSettings(const analysis::AnalysisSettings& actual, const analysis::AnalysisSettings& expected) {
 #define PUTTKIN_EXPECT_SAME(field) EXPECT_EQ(actual.field, expected.field) << #field
   PUTTKIN_EXPECT_SAME(estimation.phases.rateSmoothingWindow_s);
   PUTTKIN_EXPECT_SAME(estimation.phases.staticRateThreshold_rad_s);
@@ -128,8 +129,8 @@ constexpr std::size_t kLeafCount = 79;
 
 /// Valid settings with every field away from its default (values that need many digits
 /// where a double can hold them).
-io::AnalysisSettings changedSettings() {
-  io::AnalysisSettings s;
+analysis::AnalysisSettings changedSettings() {
+  analysis::AnalysisSettings s;
   auto& phases = s.estimation.phases;
   phases.rateSmoothingWindow_s = 0.12;
   phases.staticRateThreshold_rad_s = 0.06;
@@ -274,7 +275,7 @@ class TemporaryFolder {
 }  // namespace
 
 TEST(SettingsFile, DefaultsRoundTripFieldByField) {
-  const io::AnalysisSettings defaults;
+  const analysis::AnalysisSettings defaults;
   const std::string text = io::formatSettings(defaults);
   expectSameSettings(io::parseSettings(text, "defaults.json"), defaults);
   EXPECT_EQ(io::formatSettings(io::parseSettings(text)), text) << "formatting is stable";
@@ -309,7 +310,7 @@ TEST(SettingsFile, DefaultsRoundTripFieldByField) {
 }
 
 TEST(SettingsFile, AChangedValueInEverySectionRoundTrips) {
-  const io::AnalysisSettings changed = changedSettings();
+  const analysis::AnalysisSettings changed = changedSettings();
   const std::string text = io::formatSettings(changed);
   expectSameSettings(io::parseSettings(text), changed);
 
@@ -331,7 +332,7 @@ TEST(SettingsFile, AChangedValueInEverySectionRoundTrips) {
 }
 
 TEST(SettingsFile, TheObjectiveSectionAndTheNewFieldsRoundTrip) {
-  io::AnalysisSettings expected;
+  analysis::AnalysisSettings expected;
   expected.estimation.objective.relativeOrientationSigma_deg = 0.05;
   expected.estimation.objective.gyroBiasPriorSigma_rad_s = 0.0;
   expected.estimation.objective.accBiasPriorSigma_m_s2 = 1.0 / 7.0;
@@ -356,7 +357,7 @@ TEST(SettingsFile, TheObjectiveSectionAndTheNewFieldsRoundTrip) {
   expectSameSettings(io::parseSettings(partial), expected);
 
   // One key of the section alone.
-  io::AnalysisSettings sigmaOnly;
+  analysis::AnalysisSettings sigmaOnly;
   sigmaOnly.estimation.objective.relativeOrientationSigma_deg = 0.5;
   expectSameSettings(
       io::parseSettings(
@@ -371,13 +372,13 @@ TEST(SettingsFile, TheObjectiveSectionAndTheNewFieldsRoundTrip) {
 TEST(SettingsFile, EveryReferenceModeAndGyroIntegrationRoundTrips) {
   for (ReferenceMode mode : {ReferenceMode::PlateOnly, ReferenceMode::WholePutterOnly,
                              ReferenceMode::PlateThenWholePutter}) {
-    io::AnalysisSettings settings;
+    analysis::AnalysisSettings settings;
     settings.validation.reference.mode = mode;
     EXPECT_EQ(io::parseSettings(io::formatSettings(settings)).validation.reference.mode, mode);
   }
   for (GyroIntegration integration :
        {GyroIntegration::LatestSample, GyroIntegration::IntervalMean}) {
-    io::AnalysisSettings settings;
+    analysis::AnalysisSettings settings;
     settings.estimation.gyroIntegration = integration;
     EXPECT_EQ(io::parseSettings(io::formatSettings(settings)).estimation.gyroIntegration,
               integration);
@@ -388,8 +389,8 @@ TEST(SettingsFile, EveryReferenceModeAndGyroIntegrationRoundTrips) {
 }
 
 TEST(SettingsFile, APartialFileKeepsTheDefaults) {
-  const io::AnalysisSettings defaults;
-  io::AnalysisSettings expected;
+  const analysis::AnalysisSettings defaults;
+  analysis::AnalysisSettings expected;
   expected.estimation.bounds.beta_rad_s.upper = 0.3;
   const std::string betaOnly = R"({
     "format": "puttkin-settings/1",
@@ -626,7 +627,7 @@ TEST(SettingsFile, ValuesOutsideTheirDocumentedRangesNameTheKey) {
                   {"sync", {{"minOverlapFraction", 1}, {"minOverlap_s", 0}}}}},
                 {"estimation", {{"phases", {{"impactOnsetFraction", 1}, {"staticMargin_s", 0}}}}}});
   EXPECT_EQ(io::parseSettings(edges).validation.sync.minOverlapFraction, 1.0);
-  const io::AnalysisSettings priorsOff = io::parseSettings(fileWith(
+  const analysis::AnalysisSettings priorsOff = io::parseSettings(fileWith(
       {{"estimation",
         {{"standardBeta_rad_s", 0},
          {"objective", {{"gyroBiasPriorSigma_rad_s", 0}, {"accBiasPriorSigma_m_s2", 0}}}}}}));
@@ -652,7 +653,7 @@ TEST(SettingsFile, TheChecksOfFindProblemNameTheirKey) {
 }
 
 TEST(SettingsFile, InvalidSettingsAreNeverWritten) {
-  io::AnalysisSettings settings;
+  analysis::AnalysisSettings settings;
   settings.estimation.bounds.gyroBias_rad_s = {0.1, -0.1};
   try {
     io::formatSettings(settings);
@@ -691,14 +692,14 @@ TEST(SettingsFile, SaveAndLoadAreAtomicAndExact) {
   io::saveSettings(target, {});
   expectSameSettings(io::loadSettings(target), {});
 
-  const io::AnalysisSettings changed = changedSettings();
+  const analysis::AnalysisSettings changed = changedSettings();
   io::saveSettings(target, changed);
   EXPECT_EQ(contentOf(target), io::formatSettings(changed));
   expectSameSettings(io::loadSettings(target), changed);
   EXPECT_EQ(folder.entries(), 1u) << "no temporary file is left behind";
 
   // Refused settings leave the old file as it was.
-  io::AnalysisSettings invalid = changed;
+  analysis::AnalysisSettings invalid = changed;
   invalid.validation.resample.maxGap_s = 0.0;
   EXPECT_THROW(io::saveSettings(target, invalid), std::invalid_argument);
   EXPECT_EQ(contentOf(target), io::formatSettings(changed));
@@ -749,7 +750,7 @@ TEST(SettingsFile, TheExamplesInTheDocumentationAreCurrent) {
 }
 
 TEST(SettingsFile, TheMetricsSectionRoundTripsAndIsChecked) {
-  io::AnalysisSettings expected;
+  analysis::AnalysisSettings expected;
   expected.metrics.restSpeed_m_s = 0.015;
   expected.metrics.impactFitSamples = 8;
   expectSameSettings(io::parseSettings(fileWith(
@@ -775,7 +776,7 @@ TEST(SettingsFile, TheMetricsSectionRoundTripsAndIsChecked) {
 }
 
 TEST(SettingsFile, AProblemNamesItsKeyPathAsData) {
-  io::AnalysisSettings settings;
+  analysis::AnalysisSettings settings;
   settings.estimation.swing.height_m.lower = 0.2;
   const auto problem = io::findSettingsProblem(settings);
   ASSERT_TRUE(problem.has_value());

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/io/session_file.h"
+#include "core/session/session_file.h"
 #include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -356,7 +356,7 @@ void MainWindow::onSessionReplaced() {
 
 void MainWindow::connectPanels() {
   connect(settingsPanel_, &SettingsPanel::settingsChanged, this,
-          [this](const io::AnalysisSettings& settings) {
+          [this](const analysis::AnalysisSettings& settings) {
             if (syncingPanels_) return;
             document_->setSettings(settings);
             trialPlots_->setSettings(settings);

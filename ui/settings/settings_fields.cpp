@@ -46,7 +46,7 @@ std::string displayUnit(std::string unit) {
 }
 
 SettingsFieldTable buildTable() {
-  const settings::Schema<io::AnalysisSettings>& schema = io::analysisSettingsSchema();
+  const settings::Schema<analysis::AnalysisSettings>& schema = io::analysisSettingsSchema();
   SettingsFieldTable table;
   for (const settings::Group& group : schema.groups) table.groups.push_back(group.title);
   for (const SchemaField& descriptor : schema.fields) {
@@ -79,18 +79,18 @@ const SettingsField* findSettingsField(std::string_view key) {
   return nullptr;
 }
 
-bool sameValue(const SettingsField& field, const io::AnalysisSettings& a,
-               const io::AnalysisSettings& b) {
+bool sameValue(const SettingsField& field, const analysis::AnalysisSettings& a,
+               const analysis::AnalysisSettings& b) {
   if (field.kind == FieldKind::Text) return field.text(a) == field.text(b);
   return field.number(a) == field.number(b);
 }
 
-bool sameSettings(const io::AnalysisSettings& a, const io::AnalysisSettings& b) {
+bool sameSettings(const analysis::AnalysisSettings& a, const analysis::AnalysisSettings& b) {
   return settings::sameValues(io::analysisSettingsSchema(), a, b);
 }
 
-void copyValue(const SettingsField& field, const io::AnalysisSettings& from,
-               io::AnalysisSettings& to) {
+void copyValue(const SettingsField& field, const analysis::AnalysisSettings& from,
+               analysis::AnalysisSettings& to) {
   if (field.kind == FieldKind::Text) {
     field.setText(to, field.text(from));
   } else {

@@ -37,7 +37,7 @@ struct NumberFormat {
   double step = 0.01;
 };
 
-using SchemaField = settings::Field<io::AnalysisSettings>;
+using SchemaField = settings::Field<analysis::AnalysisSettings>;
 
 /// One row of the panel: a field of the schema and how the panel shows it.
 struct SettingsField {
@@ -55,10 +55,10 @@ struct SettingsField {
   std::string meaning() const { return descriptor->description.meaning; }
   const std::vector<settings::ChoiceName>& choices() const { return descriptor->choices; }
 
-  double number(const io::AnalysisSettings& s) const { return descriptor->number(s); }
-  void setNumber(io::AnalysisSettings& s, double value) const { descriptor->setNumber(s, value); }
-  std::string text(const io::AnalysisSettings& s) const { return descriptor->text(s); }
-  void setText(io::AnalysisSettings& s, const std::string& value) const {
+  double number(const analysis::AnalysisSettings& s) const { return descriptor->number(s); }
+  void setNumber(analysis::AnalysisSettings& s, double value) const { descriptor->setNumber(s, value); }
+  std::string text(const analysis::AnalysisSettings& s) const { return descriptor->text(s); }
+  void setText(analysis::AnalysisSettings& s, const std::string& value) const {
     descriptor->setText(s, value);
   }
 };
@@ -75,14 +75,14 @@ const SettingsFieldTable& settingsFieldTable();
 const SettingsField* findSettingsField(std::string_view key);
 
 /// True when every field has the same value in `a` and `b` (doubles compared exactly).
-bool sameSettings(const io::AnalysisSettings& a, const io::AnalysisSettings& b);
+bool sameSettings(const analysis::AnalysisSettings& a, const analysis::AnalysisSettings& b);
 
 /// True when the field has the same value in `a` and `b`.
-bool sameValue(const SettingsField& field, const io::AnalysisSettings& a,
-               const io::AnalysisSettings& b);
+bool sameValue(const SettingsField& field, const analysis::AnalysisSettings& a,
+               const analysis::AnalysisSettings& b);
 
 /// Copies the field's value from `from` into `to`.
-void copyValue(const SettingsField& field, const io::AnalysisSettings& from,
-               io::AnalysisSettings& to);
+void copyValue(const SettingsField& field, const analysis::AnalysisSettings& from,
+               analysis::AnalysisSettings& to);
 
 }  // namespace puttkin::ui

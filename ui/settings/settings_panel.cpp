@@ -190,7 +190,7 @@ QString unitSuffix(const SettingsField& field) {
 }
 
 /// The field's value in `settings` as a person reads it: "0.1 rad/s", "on", "plate-only".
-QString valueText(const SettingsField& field, const io::AnalysisSettings& settings) {
+QString valueText(const SettingsField& field, const analysis::AnalysisSettings& settings) {
   switch (field.kind) {
     case FieldKind::Number:
     case FieldKind::Integer: return shortestText(field.number(settings)) + unitSuffix(field);
@@ -207,7 +207,7 @@ QString valueText(const SettingsField& field, const io::AnalysisSettings& settin
 }
 
 QString toolTipOf(const SettingsField& field) {
-  static const io::AnalysisSettings defaults;
+  static const analysis::AnalysisSettings defaults;
   return QStringLiteral("<b>%1</b><br>%2<br><i>Default: %3</i>")
       .arg(fromStd(field.key()).toHtmlEscaped(), fromStd(field.meaning()).toHtmlEscaped(),
            valueText(field, defaults).toHtmlEscaped());
@@ -294,8 +294,8 @@ Section createSection(const QString& title, QWidget* parent) {
 /// outlives it), the command does nothing.
 class SettingsChangeCommand : public QUndoCommand {
  public:
-  SettingsChangeCommand(SettingsPanel* panel, io::AnalysisSettings before,
-                        io::AnalysisSettings after, const QString& text, int mergeId)
+  SettingsChangeCommand(SettingsPanel* panel, analysis::AnalysisSettings before,
+                        analysis::AnalysisSettings after, const QString& text, int mergeId)
       : QUndoCommand(text),
         panel_(panel),
         before_(std::move(before)),
@@ -319,19 +319,19 @@ class SettingsChangeCommand : public QUndoCommand {
   }
 
  private:
-  void apply(const io::AnalysisSettings& settings) {
+  void apply(const analysis::AnalysisSettings& settings) {
     if (panel_ != nullptr) panel_->applySettings(settings);
   }
 
   QPointer<SettingsPanel> panel_;
-  io::AnalysisSettings before_;
-  io::AnalysisSettings after_;
+  analysis::AnalysisSettings before_;
+  analysis::AnalysisSettings after_;
   int mergeId_ = kNoMerge;
 };
 
 SettingsPanel::SettingsPanel(QUndoStack* undoStack, QWidget* parent)
     : QWidget(parent), undoStack_(undoStack) {
-  qRegisterMetaType<io::AnalysisSettings>();
+  qRegisterMetaType<analysis::AnalysisSettings>();
   buildWidgets();
   refreshWidgets();
 }
@@ -342,7 +342,7 @@ SettingsPanel::~SettingsPanel() {
   for (const FieldRow& row : rows_) QObject::disconnect(row.editor, nullptr, this, nullptr);
 }
 
-void SettingsPanel::setSettings(const io::AnalysisSettings& settings) {
+void SettingsPanel::setSettings(const analysis::AnalysisSettings& settings) {
   applySettings(settings);
 }
 
@@ -396,7 +396,7 @@ QWidget* SettingsPanel::fieldWidget(const QString& key) const {
 }
 
 bool SettingsPanel::loadFromFile(const QString& path, QString* error) {
-  io::AnalysisSettings loaded;
+  analysis::AnalysisSettings loaded;
   try {
     loaded = io::loadSettings(toPath(path));
   } catch (const io::ReadError& readError) {  // what loadSettings promises to throw
@@ -424,12 +424,12 @@ bool SettingsPanel::saveToFile(const QString& path, QString* error) {
 }
 
 void SettingsPanel::resetToDefaults() {
-  pushChange(io::AnalysisSettings{}, tr("Reset settings to defaults"), kNoMerge);
+  pushChange(analysis::AnalysisSettings{}, tr("Reset settings to defaults"), kNoMerge);
 }
 
 void SettingsPanel::resetGroup(std::size_t group) {
-  const io::AnalysisSettings defaults;
-  io::AnalysisSettings after = settings_;
+  const analysis::AnalysisSettings defaults;
+  analysis::AnalysisSettings after = settings_;
   for (const SettingsField& field : settingsFieldTable().fields) {
     if (field.group == group) copyValue(field, defaults, after);
   }
@@ -607,7 +607,7 @@ void SettingsPanel::connectEditor(std::size_t row) {
 
 void SettingsPanel::commitNumber(std::size_t row, double value) {
   const SettingsField& field = *rows_[row].field;
-  io::AnalysisSettings after = settings_;
+  analysis::AnalysisSettings after = settings_;
   field.setNumber(after, value);
   const QString key = fromStd(field.key());
   QString text;
@@ -625,13 +625,13 @@ void SettingsPanel::commitNumber(std::size_t row, double value) {
 
 void SettingsPanel::commitText(std::size_t row, const QString& text) {
   const SettingsField& field = *rows_[row].field;
-  io::AnalysisSettings after = settings_;
+  analysis::AnalysisSettings after = settings_;
   field.setText(after, text.toStdString());
   pushChange(after, tr("Set %1 to %2").arg(fromStd(field.key()), valueText(field, after)),
              kMergeIdBase + static_cast<int>(row));
 }
 
-void SettingsPanel::pushChange(const io::AnalysisSettings& after, const QString& text,
+void SettingsPanel::pushChange(const analysis::AnalysisSettings& after, const QString& text,
                                int mergeId) {
   if (sameSettings(after, settings_)) {
     refreshWidgets();  // an editor may show a text that meant the same value
@@ -644,7 +644,7 @@ void SettingsPanel::pushChange(const io::AnalysisSettings& after, const QString&
   undoStack_->push(new SettingsChangeCommand(this, settings_, after, text, mergeId));
 }
 
-void SettingsPanel::applySettings(const io::AnalysisSettings& settings) {
+void SettingsPanel::applySettings(const analysis::AnalysisSettings& settings) {
   settings_ = settings;
   refreshWidgets();
   emit settingsChanged(settings_);
@@ -659,7 +659,7 @@ void SettingsPanel::refreshWidgets() {
   const QString problemPath = problem ? fromStd(problem->keyPath) : QString();
   for (const FieldRow& row : rows_) refreshRow(row, keyIsUnder(row.field->key(), problemPath));
 
-  const io::AnalysisSettings defaults;
+  const analysis::AnalysisSettings defaults;
   std::vector<bool> groupChanged(groupResetButtons_.size(), false);
   for (const FieldRow& row : rows_) {
     if (!sameValue(*row.field, settings_, defaults)) groupChanged[row.field->group] = true;
@@ -673,7 +673,7 @@ void SettingsPanel::refreshWidgets() {
 }
 
 void SettingsPanel::refreshRow(const FieldRow& row, bool hasProblem) {
-  static const io::AnalysisSettings defaults;
+  static const analysis::AnalysisSettings defaults;
   const SettingsField& field = *row.field;
   {
     const QSignalBlocker blocker(row.editor);

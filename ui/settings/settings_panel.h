@@ -37,12 +37,12 @@ class SettingsPanel : public QWidget {
   explicit SettingsPanel(QUndoStack* undoStack, QWidget* parent = nullptr);
   ~SettingsPanel() override;
 
-  const io::AnalysisSettings& settings() const { return settings_; }
+  const analysis::AnalysisSettings& settings() const { return settings_; }
 
   /// Shows `settings` without an undo entry (a session being opened) and emits
   /// settingsChanged. The commands already on the stack still restore the states they hold;
   /// clear the stack if that is not wanted.
-  void setSettings(const io::AnalysisSettings& settings);
+  void setSettings(const analysis::AnalysisSettings& settings);
 
   /// Sets a numeric field like a user edit (one undo command, merged with a directly
   /// preceding edit of the same field). `key` is the file's key path, e.g.
@@ -89,7 +89,7 @@ class SettingsPanel : public QWidget {
 
  signals:
   /// After every change of settings(): edits, undo and redo, resets, loads, setSettings().
-  void settingsChanged(const puttkin::io::AnalysisSettings& settings);
+  void settingsChanged(const puttkin::analysis::AnalysisSettings& settings);
 
  private:
   friend class SettingsChangeCommand;
@@ -108,9 +108,9 @@ class SettingsPanel : public QWidget {
 
   /// Makes `settings` current: widgets, marks, problem, then settingsChanged. Pushes
   /// nothing: what the undo commands call.
-  void applySettings(const io::AnalysisSettings& settings);
+  void applySettings(const analysis::AnalysisSettings& settings);
   /// Applies `after` through one undo command (none when nothing changes).
-  void pushChange(const io::AnalysisSettings& after, const QString& text, int mergeId);
+  void pushChange(const analysis::AnalysisSettings& after, const QString& text, int mergeId);
   void commitNumber(std::size_t row, double value);
   void commitText(std::size_t row, const QString& text);
   void resetGroup(std::size_t group);
@@ -121,7 +121,7 @@ class SettingsPanel : public QWidget {
   void saveWithDialog();
 
   QUndoStack* undoStack_ = nullptr;
-  io::AnalysisSettings settings_;
+  analysis::AnalysisSettings settings_;
   QString problem_;
   QString lastDirectory_;
 
@@ -134,4 +134,4 @@ class SettingsPanel : public QWidget {
 }  // namespace puttkin::ui
 
 // For QSignalSpy and queued connections of settingsChanged.
-Q_DECLARE_METATYPE(puttkin::io::AnalysisSettings)
+Q_DECLARE_METATYPE(puttkin::analysis::AnalysisSettings)
