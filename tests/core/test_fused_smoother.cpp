@@ -1,5 +1,5 @@
-// The fused smoother (issue 7) on simulated trials, its residuals' Jacobians, its cancel, and
-// the calibrated model it offers. The truth is read here, by the test, to score it.
+// The fused smoother (docs/FUSED_SMOOTHER.md) on simulated trials, its residuals' Jacobians, its
+// cancel, and the calibrated model it offers. The truth is read here, by the test, to score it.
 #include <gtest/gtest.h>
 
 #include <ceres/ceres.h>
@@ -124,10 +124,10 @@ TEST(FusedSmoother, RecoversInjectedBiasesAndBeatsProposed) {
   RecordProperty("worstAccBiasError_m_s2", std::to_string(worstAccBiasError_m_s2));
 }
 
-/// The robustness targets of issue 7 against the truth: every IMU error of the MTw datasheet
-/// tripled (noise, start biases and their walk, scale factors, axis alignment), default
-/// settings. Against the simulator's truth, so the markers' own noise plays no part
-/// (docs/FUSED_SMOOTHER.md, "The head at 3x the IMU errors").
+/// The robustness targets against the truth: every IMU error of the MTw datasheet tripled
+/// (noise, start biases and their walk, scale factors, axis alignment), default settings. Against
+/// the simulator's truth, so the markers' own noise plays no part (docs/FUSED_SMOOTHER.md, "The
+/// head at 3x the IMU errors").
 TEST(FusedSmoother, ThreeTimesTheDatasheetErrorsStayWithinTheTargets) {
   const estimation::PipelineSettings settings;
   sim::TrialSimulationSettings simulation;
