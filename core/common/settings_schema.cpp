@@ -5,15 +5,8 @@
 namespace puttkin::settings {
 namespace {
 
-/// The shortest text that reads back to `value` ("0", "0.5", "1e-06").
-std::string shortestText(double value) {
-  char buffer[32];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
-  return std::string(buffer, end);
-}
-
 std::string foundText(double value, FieldKind kind) {
-  if (kind == FieldKind::Integer || kind == FieldKind::Count) {
+  if (isWhole(kind)) {
     return std::to_string(static_cast<long long>(value));
   }
   return numberText(value);
@@ -40,8 +33,7 @@ std::string Range::text() const {
 std::string Range::problem(double value, FieldKind kind) const {
   if (contains(value)) return {};
   const std::string found = ", found " + foundText(value, kind);
-  const bool whole = kind == FieldKind::Integer || kind == FieldKind::Count;
-  if (lower && !upper && lower->inclusive && whole) {
+  if (lower && !upper && lower->inclusive && isWhole(kind)) {
     return "must be at least " + shortestText(lower->value) + found;
   }
   if (lower && upper) return "must lie in " + text() + found;
@@ -50,6 +42,12 @@ std::string Range::problem(double value, FieldKind kind) const {
 
 std::string Problem::text() const {
   return keyPath.empty() ? reason : keyPath + ": " + reason;
+}
+
+std::string shortestText(double value) {
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
+  return std::string(buffer, end);
 }
 
 std::string numberText(double value) {

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -29,6 +30,11 @@ enum class FieldKind {
   Choice,   ///< an enum, one of its names (Field::choices)
   Text,     ///< std::string
 };
+
+/// Whether a kind holds whole numbers only (Integer, Count).
+inline bool isWhole(FieldKind kind) {
+  return kind == FieldKind::Integer || kind == FieldKind::Count;
+}
 
 /// One end of a range: the value and whether it belongs to the range.
 struct Bound {
@@ -69,6 +75,9 @@ struct Problem {
   /// "keyPath: reason" (the reason alone for an empty key path).
   std::string text() const;
 };
+
+/// The shortest text that reads back to the same double ("0", "0.5", "1e-06").
+std::string shortestText(double value);
 
 /// A number as the settings file writes it: the shortest form that reads back to the same
 /// double, with ".0" on whole values ("0.0", "0.5", "1e-06"); "nan", "inf", "-inf".
@@ -317,6 +326,15 @@ std::optional<Problem> firstProblem(const Schema<S>& schema, const S& settings) 
   return std::nullopt;
 }
 
+/// Throws std::invalid_argument("`context`: " + the first problem's text) when `settings`
+/// break `schema` (firstProblem()): the guard of a library function taking a settings struct.
+template <typename S>
+void requireValid(const Schema<S>& schema, const S& settings, const std::string& context) {
+  if (const std::optional<Problem> problem = firstProblem(schema, settings)) {
+    throw std::invalid_argument(context + ": " + problem->text());
+  }
+}
+
 /// The value of `field` in `settings` as the documentation and the panel show it: "0.1",
 /// "true", "\"interval-mean\"", "\"head\"".
 template <typename S>
@@ -335,16 +353,30 @@ std::string valueText(const Field<S>& field, const S& settings) {
   return {};
 }
 
+/// True when `field` has the same value in `a` and `b` (doubles compared exactly).
+template <typename S>
+bool sameValue(const Field<S>& field, const S& a, const S& b) {
+  return field.kind == FieldKind::Text ? field.text(a) == field.text(b)
+                                       : field.number(a) == field.number(b);
+}
+
 /// True when every field has the same value in `a` and `b` (doubles compared exactly).
 template <typename S>
 bool sameValues(const Schema<S>& schema, const S& a, const S& b) {
   for (const Field<S>& field : schema.fields) {
-    if (field.kind == FieldKind::Text ? field.text(a) != field.text(b)
-                                      : field.number(a) != field.number(b)) {
-      return false;
-    }
+    if (!sameValue(field, a, b)) return false;
   }
   return true;
+}
+
+/// Copies the value of `field` from `from` into `to`.
+template <typename S>
+void copyValue(const Field<S>& field, const S& from, S& to) {
+  if (field.kind == FieldKind::Text) {
+    field.setText(to, field.text(from));
+  } else {
+    field.setNumber(to, field.number(from));
+  }
 }
 
 /// The group whose key prefix is the longest that `keyPath` lies under.

@@ -20,36 +20,6 @@ std::string formatShort(double value) {
   return formatted;
 }
 
-void requireSettingsInRange(const PhaseSegmentationSettings& settings) {
-  const auto positive = [](double value) { return std::isfinite(value) && value > 0.0; };
-  if (!positive(settings.rateSmoothingWindow_s)) {
-    throw std::invalid_argument("phase segmentation: rateSmoothingWindow_s must be > 0");
-  }
-  if (!positive(settings.staticRateThreshold_rad_s)) {
-    throw std::invalid_argument("phase segmentation: staticRateThreshold_rad_s must be > 0");
-  }
-  if (!(std::isfinite(settings.staticMargin_s) && settings.staticMargin_s >= 0.0)) {
-    throw std::invalid_argument("phase segmentation: staticMargin_s must be >= 0");
-  }
-  if (!positive(settings.minimumStaticDuration_s)) {
-    throw std::invalid_argument("phase segmentation: minimumStaticDuration_s must be > 0");
-  }
-  if (!(std::isfinite(settings.minimumSwingRate_rad_s) &&
-        settings.minimumSwingRate_rad_s > settings.staticRateThreshold_rad_s)) {
-    throw std::invalid_argument(
-        "phase segmentation: minimumSwingRate_rad_s must exceed staticRateThreshold_rad_s");
-  }
-  if (!positive(settings.impactSearchHalfWidth_s)) {
-    throw std::invalid_argument("phase segmentation: impactSearchHalfWidth_s must be > 0");
-  }
-  if (!(std::isfinite(settings.impactOnsetLookback_s) && settings.impactOnsetLookback_s >= 0.0)) {
-    throw std::invalid_argument("phase segmentation: impactOnsetLookback_s must be >= 0");
-  }
-  if (!(settings.impactOnsetFraction > 0.0 && settings.impactOnsetFraction <= 1.0)) {
-    throw std::invalid_argument("phase segmentation: impactOnsetFraction must be in (0, 1]");
-  }
-}
-
 void requireAlignedRecordings(const ImuRecording& shaft, const ImuRecording& head) {
   if (!shaft.hasGyro || !head.hasGyro || !head.hasAcc) {
     throw std::invalid_argument(
@@ -173,7 +143,7 @@ std::size_t argMax(const std::vector<double>& values, std::size_t begin, std::si
 
 PhaseSegmentation segmentPhases(const ImuRecording& shaft, const ImuRecording& head,
                                 const PhaseSegmentationSettings& settings) {
-  requireSettingsInRange(settings);
+  settings::requireValid(phaseSegmentationSettingsSchema(), settings, "phase segmentation");
   requireAlignedRecordings(shaft, head);
   const Clock clock(shaft);
   const std::size_t count = shaft.size();

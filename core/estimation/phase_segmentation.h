@@ -38,46 +38,39 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/common/settings_schema.h"
 #include "core/data/imu_recording.h"
 
 namespace puttkin::estimation {
 
-/// Every threshold and margin of segmentPhases(). SI units.
+/// Every threshold and margin of segmentPhases(). SI units. Each field's range and default
+/// are declared once, in phaseSegmentationSettingsSchema(); docs/SETTINGS.md shows them and
+/// says why each default is what it is.
 struct PhaseSegmentationSettings {
-  /// Length of the centred moving mean of the gyro norm that the static test and the swing
-  /// test look at, s (> 0). Default 0.1: long enough to average the gyro noise and the hand
-  /// tremor, short against the 0.5-1.0 s of a backswing.
+  /// Length of the centred moving mean of the gyro norm the static and swing tests use, s.
   double rateSmoothingWindow_s = 0.1;
-  /// A sample is static when the moving-mean gyro norm of both IMUs is below this, rad/s
-  /// (> 0). Default 0.05 (2.9 deg/s): above an MTw's turn-on bias (0.2 deg/s per axis) and
-  /// a still hand's tremor, below the rate a putter reaches within 0.2 s of its takeaway.
+  /// A sample is static when the moving-mean gyro norm of both IMUs is below this, rad/s.
   double staticRateThreshold_rad_s = 0.05;
-  /// Trimmed off each static window on the side towards the swing, s (>= 0). Default 0.3:
-  /// a putter leaves address and settles at the finish as a smooth ramp of rate, which on a
-  /// slow stroke stays below the static threshold for up to about 0.27 s (simulated, 300
-  /// trials).
+  /// Trimmed off each static window on the side towards the swing, s.
   double staticMargin_s = 0.3;
-  /// Shortest static window (after the trim) accepted before and after the swing, s (> 0).
-  /// Default 1.0: the filter's initial tilt and the static constraints average over it.
+  /// Shortest static window (after the trim) accepted before and after the swing, s.
   double minimumStaticDuration_s = 1.0;
-  /// A recording holds a swing when its fastest moving-mean shaft rate exceeds this, rad/s
-  /// (> staticRateThreshold_rad_s). Default 0.2 (11 deg/s): a head speed of about 0.25 m/s,
-  /// half that of a short putt.
+  /// A recording holds a swing when its fastest moving-mean shaft rate exceeds this, rad/s.
   double minimumSwingRate_rad_s = 0.2;
-  /// The impact is looked for within this time of the fastest forward rate, s (> 0).
-  /// Default 0.1: the fastest rate comes within a sample or two of the ball contact, and the
-  /// window keeps the search clear of the top and of the follow-through.
+  /// The impact is looked for within this time of the fastest forward rate, s.
   double impactSearchHalfWidth_s = 0.1;
   /// The impact's onset is the earliest sample, at most impactOnsetLookback_s before the
-  /// largest jerk, whose jerk is at least this fraction of the largest (0 < fraction <= 1).
-  /// Default 0.5: the contact's jump and the ring after it exceed half the peak, the
-  /// smooth swing before it rarely does.
+  /// largest jerk, whose jerk is at least this fraction of the largest.
   double impactOnsetFraction = 0.5;
-  /// How far before the largest jerk its onset may lie, s (>= 0). Default 0.02: the largest
-  /// jump comes within two samples (at 100 Hz) of the contact; looking further back only
-  /// finds the swing's own jerk in short, slow downswings.
+  /// How far before the largest jerk its onset may lie, s.
   double impactOnsetLookback_s = 0.02;
 };
+
+/// The descriptor of every field of PhaseSegmentationSettings (the "estimation.phases"
+/// section of the settings file), with the check minimumSwingRate_rad_s >
+/// staticRateThreshold_rad_s. Declared with the other estimation settings in
+/// pipeline_settings.cpp.
+const settings::Schema<PhaseSegmentationSettings>& phaseSegmentationSettingsSchema();
 
 /// Samples [begin, end) of the recording. begin_s is the time of sample `begin`; end_s that
 /// of sample `end` (one period past the last sample when the range ends the recording), so

@@ -75,48 +75,55 @@ void addTolerance(SchemaBuilder<PipelineSettings>& b, const std::string& key, Ac
   b.endCaption();
 }
 
-settings::Schema<PipelineSettings> buildSchema() {
-  SchemaBuilder<PipelineSettings> b;
+settings::Schema<PhaseSegmentationSettings> buildPhaseSchema() {
+  SchemaBuilder<PhaseSegmentationSettings> b;
   const Range positive = Range::positive();
   const Range nonNegative = Range::nonNegative();
-
-  b.group("phases", "Phase detection",
+  b.group("", "Phase detection",
           "`PhaseSegmentationSettings` (`core/estimation/phase_segmentation.h`): the thresholds "
           "and margins of the phase segmentation.");
-  b.add(PUTTKIN_SETTING(phases.rateSmoothingWindow_s),
+  b.add(PUTTKIN_SETTING(rateSmoothingWindow_s),
         {"rate smoothing", kSecond, positive, 0.01,
          "Length of the centred moving mean of the gyro norm the static and swing tests look "
          "at."});
-  b.add(PUTTKIN_SETTING(phases.staticRateThreshold_rad_s),
+  b.add(PUTTKIN_SETTING(staticRateThreshold_rad_s),
         {"static rate", kRadPerS, positive, 0.005,
          "A sample is static when the smoothed gyro norm of both IMUs is below this."});
-  b.add(PUTTKIN_SETTING(phases.staticMargin_s),
+  b.add(PUTTKIN_SETTING(staticMargin_s),
         {"static margin", kSecond, nonNegative, 0.05,
          "Trimmed off each static window on the side towards the swing."});
-  b.add(PUTTKIN_SETTING(phases.minimumStaticDuration_s),
+  b.add(PUTTKIN_SETTING(minimumStaticDuration_s),
         {"min static", kSecond, positive, 0.1,
          "Shortest static window (after the trim) accepted before and after the swing."});
-  b.add(PUTTKIN_SETTING(phases.minimumSwingRate_rad_s),
+  b.add(PUTTKIN_SETTING(minimumSwingRate_rad_s),
         {"min swing rate", kRadPerS, Range::any(), 0.01,
          "A recording holds a swing when its fastest smoothed shaft rate exceeds this."});
-  b.rule("phases.minimumSwingRate_rad_s", "> `staticRateThreshold_rad_s`",
-         [](const PipelineSettings& s) -> std::optional<std::string> {
-           const PhaseSegmentationSettings& p = s.phases;
+  b.rule("minimumSwingRate_rad_s", "> `staticRateThreshold_rad_s`",
+         [](const PhaseSegmentationSettings& p) -> std::optional<std::string> {
            if (p.minimumSwingRate_rad_s > p.staticRateThreshold_rad_s) return std::nullopt;
            return "must exceed staticRateThreshold_rad_s (" +
                   settings::numberText(p.staticRateThreshold_rad_s) + "), found " +
                   settings::numberText(p.minimumSwingRate_rad_s);
          });
-  b.add(PUTTKIN_SETTING(phases.impactSearchHalfWidth_s),
+  b.add(PUTTKIN_SETTING(impactSearchHalfWidth_s),
         {"impact search", kSecond, positive, 0.01,
          "The impact is looked for within this time of the fastest forward rate."});
-  b.add(PUTTKIN_SETTING(phases.impactOnsetFraction),
+  b.add(PUTTKIN_SETTING(impactOnsetFraction),
         {"onset fraction", "", Range::between(Bound{0.0, false}, Bound{1.0, true}), 0.05,
          "The impact's onset is the earliest sample, at most `impactOnsetLookback_s` before the "
          "largest jerk, whose jerk is at least this fraction of the largest."});
-  b.add(PUTTKIN_SETTING(phases.impactOnsetLookback_s),
+  b.add(PUTTKIN_SETTING(impactOnsetLookback_s),
         {"onset lookback", kSecond, nonNegative, 0.005,
          "How far before the largest jerk its onset may lie."});
+  return b.take();
+}
+
+settings::Schema<PipelineSettings> buildSchema() {
+  SchemaBuilder<PipelineSettings> b;
+  const Range positive = Range::positive();
+  const Range nonNegative = Range::nonNegative();
+
+  b.section("phases", &PipelineSettings::phases, phaseSegmentationSettingsSchema());
 
   b.group("", "Pipelines", "What the standard, partial and proposed pipelines share.");
   b.add(PUTTKIN_SETTING(gyroIntegration),
@@ -302,6 +309,11 @@ settings::Schema<PipelineSettings> buildSchema() {
 }
 
 }  // namespace
+
+const settings::Schema<PhaseSegmentationSettings>& phaseSegmentationSettingsSchema() {
+  static const settings::Schema<PhaseSegmentationSettings> schema = buildPhaseSchema();
+  return schema;
+}
 
 const settings::Schema<PipelineSettings>& pipelineSettingsSchema() {
   static const settings::Schema<PipelineSettings> schema = buildSchema();

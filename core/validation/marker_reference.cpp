@@ -14,7 +14,6 @@ namespace puttkin::validation {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr std::size_t kMinFitMarkers = 3;
 
 /// The recording's column of every model marker (nothing when absent); notes what does not
 /// match.
@@ -96,15 +95,7 @@ void validate(const model::PutterModel& model, const MarkerRecording& markers,
                                 " marker names but " + std::to_string(markers.positions_m.cols()) +
                                 " position columns");
   }
-  if (options.minMarkers < kMinFitMarkers) {
-    throw std::invalid_argument("marker reference: minMarkers must be at least 3");
-  }
-  if (!(options.maxFitRms_m > 0.0)) {
-    throw std::invalid_argument("marker reference: maxFitRms_m must be positive");
-  }
-  if (!(options.lowPassCutoff_hz >= 0.0) || !std::isfinite(options.lowPassCutoff_hz)) {
-    throw std::invalid_argument("marker reference: lowPassCutoff_hz must be finite and >= 0");
-  }
+  settings::requireValid(markerReferenceOptionsSchema(), options, "marker reference");
 }
 
 /// Frames [first, last) of the trajectory (valid, from one kind of fit) through the zero-phase

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/settings_schema.h"
 #include "core/data/marker_recording.h"
 #include "core/data/trajectory.h"
 #include "core/model/putter_model.h"
@@ -35,20 +36,23 @@ enum class ReferenceMode {
   PlateThenWholePutter,
 };
 
+/// How the reference poses are fitted. Each field's range and default are declared once, in
+/// markerReferenceOptionsSchema(); docs/SETTINGS.md shows them and why.
 struct MarkerReferenceOptions {
   ReferenceMode mode = ReferenceMode::PlateThenWholePutter;
-  /// A fit whose RMS marker residual exceeds this (m) is refused (a mislabelled or knocked
-  /// marker); with PlateThenWholePutter the whole putter is tried next. Default 2 mm, the
-  /// calibration's usable limit; 0.3 mm marker noise gives about 0.4 mm.
+  /// A fit whose RMS marker residual exceeds this is refused, m.
   double maxFitRms_m = 0.002;
-  /// Visible markers a fit needs, in either mode; at least 3.
+  /// Visible markers a fit needs, in either mode.
   std::size_t minMarkers = 3;
-  /// The -3 dB frequency (Hz) of a zero-phase low-pass (low_pass.h) through which each
-  /// sensor's fitted poses go, over each run of consecutive frames fitted the same way (a gap,
-  /// a skipped frame or a change between plate and whole putter ends a run); 0 keeps every
-  /// frame's own fit. Not applied, with a note, unless below 0.4 x the recording's rate.
+  /// -3 dB frequency of the zero-phase low-pass (low_pass.h) of each sensor's fitted poses,
+  /// Hz; 0 keeps every frame's own fit.
   double lowPassCutoff_hz = 12.0;
 };
+
+/// The descriptor of every field of MarkerReferenceOptions (the "validation.reference"
+/// section of the settings file). Declared with the other validation settings in
+/// validation_settings.cpp.
+const settings::Schema<MarkerReferenceOptions>& markerReferenceOptionsSchema();
 
 /// How one frame of one sensor was obtained.
 enum class FitSource { Skipped, Plate, WholePutter };
@@ -97,8 +101,8 @@ struct MarkerReference {
 /// `angularSpeedBaseline_s` (s; see angularSpeed_rad_s(); the time sync of a trial uses
 /// ValidationSettings::syncSpeedBaseline_s, trial_validation.h). Throws std::invalid_argument
 /// when the model is invalid (model::findProblem), the recording's rate is not positive, its
-/// position matrix does not have 3 columns per name, the options are out of range
-/// (minMarkers < 3, maxFitRms_m not positive), the baseline is negative or not finite, or two
+/// position matrix does not have 3 columns per name, the options break
+/// markerReferenceOptionsSchema(), the baseline is negative or not finite, or two
 /// recording markers match one model marker.
 MarkerReference computeMarkerReference(const model::PutterModel& model,
                                        const MarkerRecording& markers,

@@ -72,7 +72,7 @@ void validate(const Trajectory& reference, const ResampleOptions& options) {
                                   std::to_string(j));
     }
   }
-  if (!(options.maxGap_s > 0.0)) throw std::invalid_argument("resample: maxGap_s must be positive");
+  settings::requireValid(resampleOptionsSchema(), options, "resample");
 }
 
 }  // namespace

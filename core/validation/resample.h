@@ -15,24 +15,29 @@
 
 #include <vector>
 
+#include "core/common/settings_schema.h"
 #include "core/data/trajectory.h"
 
 namespace puttkin::validation {
 
+/// How the reference is resampled. The field's range and default are declared once, in
+/// resampleOptionsSchema(); docs/SETTINGS.md shows them and why.
 struct ResampleOptions {
-  /// Longest time (s) between the two valid SP samples around t_sp across which to
-  /// interpolate; a longer gap leaves the samples inside it invalid. Default 0.05 s: up to 4
-  /// missing frames at 100 Hz, short enough for a cubic across a swing.
+  /// Longest time between the two valid SP samples around t_sp across which to interpolate, s.
   double maxGap_s = 0.05;
 };
+
+/// The descriptor of the field of ResampleOptions (the "validation.resample" section of the
+/// settings file). Declared with the other validation settings in validation_settings.cpp.
+const settings::Schema<ResampleOptions>& resampleOptionsSchema();
 
 /// `reference` at the IMU times `imuTime_s` (s), with t_sp = t_imu - offset_s. The result has
 /// time_s = imuTime_s; a sample is valid when the reference has valid samples on both sides of
 /// t_sp at most maxGap_s apart (or one at t_sp, within 1 ns): so invalid before the SP starts,
 /// after it stops and inside long gaps. Invalid samples hold NaN. Velocity is NaN also where
 /// the reference's velocity is not finite around t_sp. Throws std::invalid_argument when the
-/// reference's containers disagree in size, its times do not increase strictly, or maxGap_s is
-/// not positive.
+/// reference's containers disagree in size, its times do not increase strictly, or the
+/// options break resampleOptionsSchema().
 Trajectory resampleOntoImuClock(const Trajectory& reference, const std::vector<double>& imuTime_s,
                                 double offset_s, const ResampleOptions& options = {});
 

@@ -166,16 +166,7 @@ void validate(double imuRate_hz, double spRate_hz, const TimeSyncSettings& setti
     throw std::invalid_argument("time sync: the IMU rate must be positive");
   if (!(spRate_hz > 0.0) || !std::isfinite(spRate_hz))
     throw std::invalid_argument("time sync: the SP rate must be positive");
-  if (!(settings.minOffset_s < settings.maxOffset_s) || !std::isfinite(settings.minOffset_s) ||
-      !std::isfinite(settings.maxOffset_s))
-    throw std::invalid_argument("time sync: the offset range must be finite and not empty");
-  if (!(settings.minOverlap_s >= 0.0))
-    throw std::invalid_argument("time sync: minOverlap_s must not be negative");
-  if (!(settings.minOverlapFraction >= 0.0 && settings.minOverlapFraction <= 1.0))
-    throw std::invalid_argument("time sync: minOverlapFraction must lie in [0, 1]");
-  if (!(settings.minSpeedStd_rad_s >= 0.0) || !(settings.minPeakSeparation_s >= 0.0) ||
-      !(settings.minPeakMargin >= 0.0))
-    throw std::invalid_argument("time sync: thresholds must not be negative");
+  settings::requireValid(timeSyncSettingsSchema(), settings, "time sync");
 }
 
 TimeSyncResult failure(TimeSyncStatus status, std::string message) {

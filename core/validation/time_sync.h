@@ -29,29 +29,34 @@
 #include <string>
 #include <vector>
 
+#include "core/common/settings_schema.h"
+
 namespace puttkin::validation {
 
+/// The search and acceptance thresholds of syncClocks(). Each field's range and default are
+/// declared once, in timeSyncSettingsSchema(); docs/SETTINGS.md shows them and why.
 struct TimeSyncSettings {
-  /// Offsets searched (s). Default [-2, +5]: the SP may start up to 2 s before or 5 s after
-  /// the IMU. A peak at either end is reported as PeakAtSearchLimit.
+  /// Lowest offset searched, s; a peak at either end is PeakAtSearchLimit.
   double minOffset_s = -2.0;
+  /// Highest offset searched, s.
   double maxOffset_s = 5.0;
-  /// An offset counts only if the overlap (SP frames with a finite speed inside the IMU
-  /// recording, times the SP period) is at least minOverlap_s and at least minOverlapFraction
-  /// of the shorter recording (the IMU's duration, or the SP's finite frames times its
-  /// period). A small overlap can correlate well by chance. Defaults 1 s and 0.5.
+  /// An offset counts only if the recordings overlap at least this long, s...
   double minOverlap_s = 1.0;
+  /// ...and at least this fraction of the shorter recording.
   double minOverlapFraction = 0.5;
-  /// A signal whose standard deviation over its finite samples is below this has nothing to
-  /// correlate: FlatSignal. Default 0.01 rad/s; a stroke gives
-  /// about 0.5 rad/s, gyro noise and hand tremor at rest about 0.002 rad/s.
+  /// A signal whose standard deviation is below this has nothing to correlate (FlatSignal),
+  /// rad/s.
   double minSpeedStd_rad_s = 0.01;
-  /// Another local maximum of the grid correlation at least minPeakSeparation_s from the best
-  /// is a competing peak; if it comes within minPeakMargin of the best the result is
-  /// Ambiguous (e.g. a periodic motion). Defaults 0.1 s and 0.05.
+  /// Another local maximum of the correlation at least this far from the best competes, s...
   double minPeakSeparation_s = 0.1;
+  /// ...and if it comes within this of the best, the result is Ambiguous.
   double minPeakMargin = 0.05;
 };
+
+/// The descriptor of every field of TimeSyncSettings (the "validation.sync" section of the
+/// settings file), with the check minOffset_s < maxOffset_s. Declared with the other
+/// validation settings in validation_settings.cpp.
+const settings::Schema<TimeSyncSettings>& timeSyncSettingsSchema();
 
 enum class TimeSyncStatus {
   Ok,
@@ -96,8 +101,7 @@ struct TimeSyncResult {
 /// interpolated from it unknown. `spSpeed_rad_s` is the SP angular speed per frame at
 /// `spRate_hz` (frame j at t_sp = j / spRate_hz), NaN where unknown. Failures of the data are a
 /// status, not an exception. Throws std::invalid_argument when a rate is not positive or the
-/// settings are out of range (empty offset range, negative overlap, fraction outside [0, 1],
-/// negative thresholds).
+/// settings break timeSyncSettingsSchema().
 TimeSyncResult findTimeOffset(const std::vector<double>& imuSpeed_rad_s, double imuRate_hz,
                               const std::vector<double>& spSpeed_rad_s, double spRate_hz,
                               const TimeSyncSettings& settings = {});

@@ -41,9 +41,7 @@ void validateImus(const model::PutterModel& model, const std::vector<ImuRecordin
       }
     }
   }
-  if (!(settings.syncSpeedBaseline_s > 0.0) || !std::isfinite(settings.syncSpeedBaseline_s)) {
-    throw std::invalid_argument("trial validation: syncSpeedBaseline_s must be positive");
-  }
+  settings::requireValid(validationSettingsSchema(), settings, "trial validation");
 }
 
 std::string describe(const std::string& sensor, const TimeSyncResult& sync) {

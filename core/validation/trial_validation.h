@@ -64,7 +64,7 @@ struct PipelineValidation {
 /// std::invalid_argument as computeMarkerReference() and findTimeOffset() do for invalid
 /// input, and when the IMU count differs from the model's sensors, an IMU has no gyroscope row
 /// per sample, the IMUs are not sample-aligned (count, rate or times), or
-/// syncSpeedBaseline_s is not positive.
+/// `settings` break validationSettingsSchema().
 TrialReference prepareReference(const model::PutterModel& model, const MarkerRecording& markers,
                                 const std::vector<ImuRecording>& imus,
                                 const ValidationSettings& settings = {});

@@ -15,9 +15,8 @@ struct ValidationSettings {
   MarkerReferenceOptions reference;
   TimeSyncSettings sync;
   ResampleOptions resample;
-  /// Baseline of the SP angular speed fed to the time sync, s (> 0): the rotation between
-  /// the frames this far apart over its duration (angularSpeed_rad_s(), marker_reference.h);
-  /// the default's measurements are in docs/VALIDATION.md.
+  /// Baseline of the SP angular speed fed to the time sync (angularSpeed_rad_s(),
+  /// marker_reference.h), s.
   double syncSpeedBaseline_s = 0.1;
 };
 

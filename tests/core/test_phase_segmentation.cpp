@@ -189,6 +189,20 @@ TEST(PhaseSegmentation, RejectsMisalignedRecordingsAndSettingsOutOfRange) {
   EXPECT_THROW(segmentPhases(shaft, head, settings), std::invalid_argument);
 }
 
+TEST(PhaseSegmentation, SettingsOutOfRangeAreRefusedWithTheSchemasReason) {
+  const sim::SimulatedTrial trial =
+      sim::simulateTrial(nominalPutter(), sim::TrialSimulationSettings{}, 6);
+  PhaseSegmentationSettings settings;
+  settings.impactOnsetFraction = 0.0;
+  try {
+    segmentPhases(trial.imus[sensorIndex("shaft")], trial.imus[sensorIndex("head")], settings);
+    ADD_FAILURE() << "an onset fraction of 0 was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "phase segmentation: impactOnsetFraction: must lie in (0, 1], found 0.0");
+  }
+}
+
 TEST(PhaseOverride, MovesOnlyTheBoundariesSetToTheNearestSamples) {
   const sim::SimulatedTrial trial =
       sim::simulateTrial(nominalPutter(), sim::TrialSimulationSettings{}, 7);

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "core/common/units.h"
@@ -219,6 +220,25 @@ TEST(TimeSync, InvalidRatesOrSettingsThrow) {
   TimeSyncSettings badFraction;
   badFraction.minOverlapFraction = 1.5;
   EXPECT_THROW(findTimeOffset(imu, 100.0, sp, 100.0, badFraction), std::invalid_argument);
+}
+
+TEST(TimeSync, SettingsProblemsAreTheSchemasWithTheirKey) {
+  const std::vector<double> imu = sampled(100.0, 6.0, 0.0);
+  const std::vector<double> sp = sampled(100.0, 4.0, 0.5);
+  const auto refusal = [&](const TimeSyncSettings& settings) -> std::string {
+    try {
+      findTimeOffset(imu, 100.0, sp, 100.0, settings);
+    } catch (const std::invalid_argument& error) {
+      return error.what();
+    }
+    return "accepted";
+  };
+  TimeSyncSettings empty;
+  empty.minOffset_s = empty.maxOffset_s;
+  EXPECT_EQ(refusal(empty), "time sync: minOffset_s: must be below maxOffset_s (5.0), found 5.0");
+  TimeSyncSettings badFraction;
+  badFraction.minOverlapFraction = 1.5;
+  EXPECT_EQ(refusal(badFraction), "time sync: minOverlapFraction: must lie in [0, 1], found 1.5");
 }
 
 TEST(TimeSync, GyroSpeedIsTheNormOfEachRow) {
