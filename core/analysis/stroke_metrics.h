@@ -150,7 +150,7 @@ struct StrokeMetrics {
 StrokeMetrics computeStrokeMetrics(const model::PutterModel& model,
                                    const estimation::PhaseSegmentation& phases,
                                    const std::vector<Trajectory>& sensors,
-                                   const StrokeMetricsSettings& settings = {});
+                                   const StrokeMetricsSettings& settings);
 
 /// One metric as the report and the CSV files show it.
 struct StrokeMetricField {

@@ -36,7 +36,7 @@ inline constexpr const char* kReferenceSource = "reference";
 /// trajectories do not allow the metrics (a failed estimate, gaps in the reference around an
 /// event) gets its problem, not an exception.
 TrialMetrics computeTrialMetrics(const TrialAnalysis& analysis,
-                                 const StrokeMetricsSettings& settings = {});
+                                 const StrokeMetricsSettings& settings);
 
 /// `estimate` - `reference`, field by field (NaN where either is).
 StrokeMetrics metricDifference(const StrokeMetrics& estimate, const StrokeMetrics& reference);

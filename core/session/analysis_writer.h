@@ -54,6 +54,6 @@ void writeSessionOutputs(const std::filesystem::path& folder,
 /// The same with the metrics computed here, with `metricSettings`.
 void writeSessionOutputs(const std::filesystem::path& folder,
                          const std::vector<const analysis::TrialAnalysis*>& trials,
-                         const analysis::StrokeMetricsSettings& metricSettings = {});
+                         const analysis::StrokeMetricsSettings& metricSettings);
 
 }  // namespace puttkin::io

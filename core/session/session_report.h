@@ -85,7 +85,7 @@ struct ReportInput {
 ReportInput sessionReportInput(const io::Session& session, const std::string& sessionFile,
                                const model::PutterModel& model,
                                std::vector<const TrialAnalysis*> trials,
-                               const StrokeMetricsSettings& metricSettings = {});
+                               const StrokeMetricsSettings& metricSettings);
 
 /// The report of the analysed trials of one session. Throws std::invalid_argument when
 /// `metrics` is not parallel to `trials`.

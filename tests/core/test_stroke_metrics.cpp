@@ -290,7 +290,7 @@ sim::StrokeProfile exactStroke(sim::StrokeProfile profile) {
 
 StrokeMetrics metricsFromTruth(const sim::SimulatedTrial& trial) {
   return computeStrokeMetrics(putter(), phasesFromTruth(trial.truth),
-                              test::truthTrajectories(trial.truth));
+                              test::truthTrajectories(trial.truth), StrokeMetricsSettings{});
 }
 
 TEST(StrokeMetrics, OpenInToOutPuttFromTheTruth) {
@@ -337,8 +337,8 @@ TEST(StrokeMetrics, PhasesFromTheSimulatedImus) {
     const sim::SimulatedTrial trial = sim::simulateTrial(putter(), perfectSettings({}), seed);
     const estimation::PhaseSegmentation phases = estimation::segmentPhases(
         trial.imus[sensorIndex("shaft")], trial.imus[sensorIndex("head")]);
-    const StrokeMetrics metrics =
-        computeStrokeMetrics(putter(), phases, test::truthTrajectories(trial.truth));
+    const StrokeMetrics metrics = computeStrokeMetrics(
+        putter(), phases, test::truthTrajectories(trial.truth), StrokeMetricsSettings{});
     // segmentPhases() puts the impact within a sample or two of the contact
     // (phase_segmentation.h); the state at impact is right when it is the contact's sample.
     if (phases.impact.sample != phasesFromTruth(trial.truth).impact.sample) {
@@ -366,9 +366,10 @@ TEST(StrokeMetrics, DoNotDependOnTheFramesHeadingOrOrigin) {
         (trajectory.position_m * turn.toRotationMatrix().transpose()).rowwise() + shift;
     trajectory.velocity_m_s = trajectory.velocity_m_s * turn.toRotationMatrix().transpose();
   }
-  const StrokeMetrics original =
-      computeStrokeMetrics(putter(), phases, test::truthTrajectories(trial.truth));
-  const StrokeMetrics turned = computeStrokeMetrics(putter(), phases, moved);
+  const StrokeMetrics original = computeStrokeMetrics(
+      putter(), phases, test::truthTrajectories(trial.truth), StrokeMetricsSettings{});
+  const StrokeMetrics turned =
+      computeStrokeMetrics(putter(), phases, moved, StrokeMetricsSettings{});
   for (const StrokeMetricField& field : strokeMetricFields()) {
     EXPECT_NEAR(field.si(turned), field.si(original), 1e-9) << field.column;
   }
@@ -459,7 +460,8 @@ TEST(StrokeMetrics, ADriftingNoisyEstimateGivesMetricsOrARefusal) {
     }
   }
   try {
-    const StrokeMetrics metrics = computeStrokeMetrics(putter(), phases, drifting);
+    const StrokeMetrics metrics =
+        computeStrokeMetrics(putter(), phases, drifting, StrokeMetricsSettings{});
     EXPECT_TRUE(std::isfinite(metrics.takeaway_s));
     EXPECT_TRUE(std::isfinite(metrics.finish_s));
   } catch (const std::invalid_argument& error) {

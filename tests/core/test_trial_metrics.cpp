@@ -43,11 +43,12 @@ TEST(TrialMetrics, TheReferenceMetricsAgreeWithTheTruth) {
     const sim::SimulatedTrial trial = sim::simulateTrial(putter(), {}, seed);
     const TrialAnalysis analysis =
         analyzeTrial("trial", putter(), trial.imus, &trial.markers, {}, {"standard"});
-    const TrialMetrics metrics = computeTrialMetrics(analysis);
+    const TrialMetrics metrics = computeTrialMetrics(analysis, StrokeMetricsSettings{});
     ASSERT_TRUE(metrics.reference.has_value());
     ASSERT_TRUE(metrics.reference->metrics.has_value()) << metrics.reference->problem;
     const StrokeMetrics truth =
-        computeStrokeMetrics(putter(), analysis.input.phases, test::truthTrajectories(trial.truth));
+        computeStrokeMetrics(putter(), analysis.input.phases, test::truthTrajectories(trial.truth),
+                             StrokeMetricsSettings{});
     const StrokeMetrics& reference = *metrics.reference->metrics;
     worstFace_deg =
         std::max(worstFace_deg,
@@ -87,7 +88,7 @@ TEST(TrialMetrics, TheReferenceMetricsAgreeWithTheTruth) {
 
 TEST(TrialMetrics, TablesHoldEverySourceAndTheDifferences) {
   const TrialAnalysis analysis = analysedTrial(2);
-  const std::vector<TrialMetrics> trials = {computeTrialMetrics(analysis)};
+  const std::vector<TrialMetrics> trials = {computeTrialMetrics(analysis, StrokeMetricsSettings{})};
   EXPECT_EQ(metricSources(trials), (std::vector<std::string>{"standard", "reference"}));
 
   const io::CsvTable table = metricsTable(trials);
@@ -119,7 +120,7 @@ TEST(TrialMetrics, ASourceWithoutMetricsSaysWhy) {
   TrialAnalysis analysis = analysedTrial(3);
   Trajectory& head = analysis.pipelines[0].sensors[*putter().findSensor("head")].trajectory;
   head.valid.assign(head.size(), false);
-  const TrialMetrics metrics = computeTrialMetrics(analysis);
+  const TrialMetrics metrics = computeTrialMetrics(analysis, StrokeMetricsSettings{});
   EXPECT_FALSE(metrics.pipelines[0].metrics.has_value());
   EXPECT_NE(metrics.pipelines[0].problem.find("no valid sample"), std::string::npos)
       << metrics.pipelines[0].problem;
@@ -136,7 +137,7 @@ TEST(SessionReport, MetricsAcrossTrialsFollowTheLeadAndTheReference) {
   ReportInput input;
   input.sessionName = "test";
   input.trials = {&trial};
-  input.metrics = {computeTrialMetrics(trial)};
+  input.metrics = {computeTrialMetrics(trial, StrokeMetricsSettings{})};
   const ReportDocument report = buildSessionReport(input);
   ASSERT_FALSE(report.sections.empty());
   int checked = 0;
@@ -171,7 +172,7 @@ TEST(SessionReport, TheSummaryShowsTheSessionsMountCorrection) {
   input.sessionName = "test";
   input.trials = {&first, &second, &unconverged};
   for (const TrialAnalysis* trial : input.trials)
-    input.metrics.push_back(computeTrialMetrics(*trial));
+    input.metrics.push_back(computeTrialMetrics(*trial, StrokeMetricsSettings{}));
   const ReportDocument report = buildSessionReport(input);
   ASSERT_FALSE(report.sections.empty());
   const auto& tables = report.sections.front().tables;
