@@ -503,6 +503,23 @@ StrokeGeometry strokeGeometry(const model::PutterModel& model) {
 
 namespace {
 
+/// The fields of one way of finding the state at impact: `lookback` and `fitSamples`, and
+/// the fit's 0 or >= 6.
+template <typename Lookback, typename FitSamples>
+void addImpactFit(settings::SchemaBuilder<StrokeMetricsSettings>& b, const std::string& lookbackKey,
+                  Lookback lookback, const std::string& fitKey, FitSamples fitSamples,
+                  const char* lookbackMeaning, const char* fitMeaning) {
+  using settings::Range;
+  b.add(lookbackKey, lookback, {"impact lookback", "", Range::atLeast(1.0), 1.0, lookbackMeaning});
+  b.add(fitKey, fitSamples, {"impact fit samples", "", Range::nonNegative(), 1.0, fitMeaning});
+  b.rule(fitKey, "0 or >= 6",
+         [fitSamples](const StrokeMetricsSettings& s) -> std::optional<std::string> {
+           const int samples = fitSamples(s);
+           if (samples == 0 || samples >= 6) return std::nullopt;
+           return "must be 0 or at least 6, found " + std::to_string(samples);
+         });
+}
+
 settings::Schema<StrokeMetricsSettings> buildSettingsSchema() {
   using settings::Range;
   settings::SchemaBuilder<StrokeMetricsSettings> b;
@@ -543,18 +560,15 @@ settings::Schema<StrokeMetricsSettings> buildSettingsSchema() {
   b.add(PUTTKIN_SETTING(noisyRestDisplacement_m),
         {"displacement from", "m", positive, 0.0005, "...and at this displacement at least."});
   b.caption("impact");
-  b.add(PUTTKIN_SETTING(impactLookback_samples),
-        {"impact lookback", "", Range::atLeast(1.0), 1.0,
-         "The state at impact comes from the samples before sample impact - this + 1."});
-  b.add(PUTTKIN_SETTING(impactFitSamples),
-        {"impact fit samples", "", Range::nonNegative(), 1.0,
-         "0: the state at impact is extrapolated through the last three samples; N >= 6: "
-         "fitted over the last N (a cubic of the position, a quadratic of the rotation)."});
-  b.rule("impactFitSamples", "0 or >= 6",
-         [](const StrokeMetricsSettings& s) -> std::optional<std::string> {
-           if (s.impactFitSamples == 0 || s.impactFitSamples >= 6) return std::nullopt;
-           return "must be 0 or at least 6, found " + std::to_string(s.impactFitSamples);
-         });
+  addImpactFit(b, PUTTKIN_SETTING(impactLookback_samples), PUTTKIN_SETTING(impactFitSamples),
+               "The state at impact comes from the samples before sample impact - this + 1.",
+               "0: the state at impact is extrapolated through the last three samples; N >= 6: "
+               "fitted over the last N (a cubic of the position, a quadratic of the rotation).");
+  b.caption("impact from the markers");
+  addImpactFit(b, PUTTKIN_SETTING(referenceImpactLookback_samples),
+               PUTTKIN_SETTING(referenceImpactFitSamples),
+               "`impactLookback_samples` for the marker reference's metrics.",
+               "`impactFitSamples` for the marker reference's metrics.");
   return b.take();
 }
 

@@ -65,10 +65,15 @@ struct StrokeMetricsSettings {
   double noisyRestDisplacement_m = 0.001;
   int impactLookback_samples = 1;
   int impactFitSamples = 0;
+  /// impactLookback_samples and impactFitSamples for the marker reference's metrics
+  /// (computeTrialMetrics(), trial_metrics.h).
+  int referenceImpactLookback_samples = 2;
+  int referenceImpactFitSamples = 10;
 };
 
 /// The descriptor of every field of StrokeMetricsSettings, in file order, with the checks
-/// across fields (restSpeed_m_s < movingSpeed_m_s, impactFitSamples 0 or >= 6).
+/// across fields (restSpeed_m_s < movingSpeed_m_s, impactFitSamples and
+/// referenceImpactFitSamples 0 or >= 6).
 const settings::Schema<StrokeMetricsSettings>& strokeMetricsSettingsSchema();
 
 /// One stroke's metrics. SI units; angles in rad. The names in brackets are those SAM

@@ -8,10 +8,6 @@ namespace puttkin::analysis {
 namespace {
 
 constexpr int kSignificantDigits = 6;
-/// StrokeMetricsSettings::impactLookback_samples for a marker reference (its doc says why).
-constexpr int kReferenceImpactLookback_samples = 2;
-/// StrokeMetricsSettings::impactFitSamples for a marker reference.
-constexpr int kReferenceImpactFitSamples = 10;
 
 SourceMetrics metricsOf(const std::string& source, const model::PutterModel& model,
                         const estimation::PhaseSegmentation& phases,
@@ -51,12 +47,10 @@ TrialMetrics computeTrialMetrics(const TrialAnalysis& analysis,
         metricsOf(result.pipeline, model, analysis.input.phases, sensors, settings));
   }
   if (analysis.reference) {
+    // The reference's own impact fit: docs/STROKE_METRICS.md ("From a marker reference").
     StrokeMetricsSettings referenceSettings = settings;
-    referenceSettings.impactLookback_samples =
-        std::max(settings.impactLookback_samples, kReferenceImpactLookback_samples);
-    if (referenceSettings.impactFitSamples == 0) {
-      referenceSettings.impactFitSamples = kReferenceImpactFitSamples;
-    }
+    referenceSettings.impactLookback_samples = settings.referenceImpactLookback_samples;
+    referenceSettings.impactFitSamples = settings.referenceImpactFitSamples;
     trial.reference = metricsOf(kReferenceSource, model, analysis.input.phases,
                                 analysis.reference->onImuClock, referenceSettings);
   }

@@ -39,7 +39,8 @@ std::string contentOf(const fs::path& path) {
 }
 
 /// Every field of the two settings equal, exactly (the file keeps every double).
-void expectSameSettings(const analysis::AnalysisSettings& actual, const analysis::AnalysisSettings& expected) {
+void expectSameSettings(const analysis::AnalysisSettings& actual,
+                        const analysis::AnalysisSettings& expected) {
 #define PUTTKIN_EXPECT_SAME(field) EXPECT_EQ(actual.field, expected.field) << #field
   PUTTKIN_EXPECT_SAME(estimation.phases.rateSmoothingWindow_s);
   PUTTKIN_EXPECT_SAME(estimation.phases.staticRateThreshold_rad_s);
@@ -119,13 +120,15 @@ void expectSameSettings(const analysis::AnalysisSettings& actual, const analysis
   PUTTKIN_EXPECT_SAME(metrics.noisyRestDisplacement_m);
   PUTTKIN_EXPECT_SAME(metrics.impactLookback_samples);
   PUTTKIN_EXPECT_SAME(metrics.impactFitSamples);
+  PUTTKIN_EXPECT_SAME(metrics.referenceImpactLookback_samples);
+  PUTTKIN_EXPECT_SAME(metrics.referenceImpactFitSamples);
 #undef PUTTKIN_EXPECT_SAME
 }
 
 /// Keys the file holds: "format" and one leaf per field expectSameSettings() compares. A new
 /// field must be added there and in changedSettings() (docs/SETTINGS.md's key tables follow
 /// from the schema).
-constexpr std::size_t kLeafCount = 79;
+constexpr std::size_t kLeafCount = 81;
 
 /// Valid settings with every field away from its default (values that need many digits
 /// where a double can hold them).
@@ -199,6 +202,8 @@ analysis::AnalysisSettings changedSettings() {
   s.metrics.noisyRestDisplacement_m = 0.002;
   s.metrics.impactLookback_samples = 2;
   s.metrics.impactFitSamples = 10;
+  s.metrics.referenceImpactLookback_samples = 3;
+  s.metrics.referenceImpactFitSamples = 12;
   return s;
 }
 
@@ -769,6 +774,9 @@ TEST(SettingsFile, TheMetricsSectionRoundTripsAndIsChecked) {
       {"impact fit of 4",
        {{"metrics", {{"impactFitSamples", 4}}}},
        "metrics.impactFitSamples: must be 0 or at least 6, found 4"},
+      {"reference impact fit of 5",
+       {{"metrics", {{"referenceImpactFitSamples", 5}}}},
+       "metrics.referenceImpactFitSamples: must be 0 or at least 6, found 5"},
       {"typo",
        {{"metrics", {{"restSpeed", 0.01}}}},
        "metrics.restSpeed: unknown key (expected restSpeed_m_s, movingSpeed_m_s, "},

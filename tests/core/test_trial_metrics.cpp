@@ -33,6 +33,36 @@ TrialAnalysis analysedTrial(std::uint64_t seed) {
   return analyzeTrial("trial", putter(), trial.imus, &trial.markers, {}, {"standard"});
 }
 
+TEST(TrialMetrics, TheReferenceFindsTheImpactWithItsOwnSettings) {
+  const TrialAnalysis analysis = analysedTrial(3);
+  StrokeMetricsSettings settings;
+  settings.referenceImpactLookback_samples = 3;
+  settings.referenceImpactFitSamples = 12;
+  const TrialMetrics metrics = computeTrialMetrics(analysis, settings);
+  ASSERT_TRUE(metrics.reference.has_value());
+  ASSERT_TRUE(metrics.reference->metrics.has_value()) << metrics.reference->problem;
+  StrokeMetricsSettings asReference = settings;
+  asReference.impactLookback_samples = 3;
+  asReference.impactFitSamples = 12;
+  const StrokeMetrics expected = computeStrokeMetrics(putter(), analysis.input.phases,
+                                                      analysis.reference->onImuClock, asReference);
+  for (const StrokeMetricField& field : strokeMetricFields()) {
+    const double value = field.si(*metrics.reference->metrics);
+    if (std::isnan(field.si(expected))) {
+      EXPECT_TRUE(std::isnan(value)) << field.column;
+    } else {
+      EXPECT_EQ(value, field.si(expected)) << field.column;
+    }
+  }
+  ASSERT_TRUE(metrics.pipelines[0].metrics.has_value()) << metrics.pipelines[0].problem;
+  std::vector<Trajectory> estimate;
+  for (const auto& sensor : analysis.pipelines[0].sensors) estimate.push_back(sensor.trajectory);
+  EXPECT_EQ(
+      metrics.pipelines[0].metrics->impactHeadSpeed_m_s,
+      computeStrokeMetrics(putter(), analysis.input.phases, estimate, settings).impactHeadSpeed_m_s)
+      << "the estimates keep impactLookback_samples and impactFitSamples";
+}
+
 TEST(TrialMetrics, TheReferenceMetricsAgreeWithTheTruth) {
   // The simulated markers start later and stop earlier than the IMUs, with 0.3 mm noise and
   // gaps: the metrics must come from what they cover.
