@@ -10,18 +10,6 @@ namespace {
 constexpr double kWideLimit = 1e6;
 constexpr int kMaxDecimals = 12;
 
-FieldKind editorKind(settings::FieldKind kind) {
-  switch (kind) {
-    case settings::FieldKind::Number: return FieldKind::Number;
-    case settings::FieldKind::Integer:
-    case settings::FieldKind::Count: return FieldKind::Integer;
-    case settings::FieldKind::Switch: return FieldKind::Toggle;
-    case settings::FieldKind::Choice: return FieldKind::Choice;
-    case settings::FieldKind::Text: return FieldKind::Text;
-  }
-  return FieldKind::Number;
-}
-
 /// The digits after the point that show `step` exactly (0.005: 3).
 int decimalsOf(double step) {
   for (int decimals = 0; decimals < kMaxDecimals; ++decimals) {
@@ -52,14 +40,13 @@ SettingsFieldTable buildTable() {
   for (const SchemaField& descriptor : schema.fields) {
     SettingsField field;
     field.descriptor = &descriptor;
-    field.kind = editorKind(descriptor.kind);
     field.group = descriptor.group;
     field.unit = displayUnit(descriptor.description.unit);
     const settings::Range& range = descriptor.description.range;
     field.format.minimum = range.lower ? range.lower->value : -kWideLimit;
     field.format.maximum = range.upper ? range.upper->value : kWideLimit;
     field.format.step = descriptor.description.step > 0.0 ? descriptor.description.step : 1.0;
-    field.format.decimals = field.kind == FieldKind::Integer ? 0 : decimalsOf(field.format.step);
+    field.format.decimals = settings::isWhole(descriptor.kind) ? 0 : decimalsOf(field.format.step);
     table.fields.push_back(std::move(field));
   }
   return table;
@@ -79,23 +66,8 @@ const SettingsField* findSettingsField(std::string_view key) {
   return nullptr;
 }
 
-bool sameValue(const SettingsField& field, const analysis::AnalysisSettings& a,
-               const analysis::AnalysisSettings& b) {
-  if (field.kind == FieldKind::Text) return field.text(a) == field.text(b);
-  return field.number(a) == field.number(b);
-}
-
 bool sameSettings(const analysis::AnalysisSettings& a, const analysis::AnalysisSettings& b) {
   return settings::sameValues(io::analysisSettingsSchema(), a, b);
-}
-
-void copyValue(const SettingsField& field, const analysis::AnalysisSettings& from,
-               analysis::AnalysisSettings& to) {
-  if (field.kind == FieldKind::Text) {
-    field.setText(to, field.text(from));
-  } else {
-    field.setNumber(to, field.number(from));
-  }
 }
 
 }  // namespace puttkin::ui

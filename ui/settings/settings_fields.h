@@ -17,15 +17,6 @@
 
 namespace puttkin::ui {
 
-/// What kind of editor a field gets and how its value is carried.
-enum class FieldKind {
-  Number,   ///< a double; number()/setNumber()
-  Integer,  ///< an int or a count, carried as a whole double; number()/setNumber()
-  Toggle,   ///< a bool ("enabled"), carried as 0 or 1; number()/setNumber()
-  Choice,   ///< an enum, carried as its underlying int; number()/setNumber(); see choices()
-  Text,     ///< a string; text()/setText()
-};
-
 /// Limits and format of a numeric editor. minimum/maximum are what the editor accepts: a
 /// range's ends, open or closed (the settings check says whether the end itself is valid),
 /// otherwise wide enough for any sensible value; decimals: digits shown after the point when
@@ -42,21 +33,25 @@ using SchemaField = settings::Field<analysis::AnalysisSettings>;
 /// One row of the panel: a field of the schema and how the panel shows it.
 struct SettingsField {
   const SchemaField* descriptor = nullptr;
-  FieldKind kind = FieldKind::Number;
   std::size_t group = 0;  ///< index into SettingsFieldTable::groups
   std::string unit;       ///< the unit as a person reads it ("m/s\u00b2"); empty for none
   NumberFormat format;    ///< Number and Integer only
 
   const std::string& key() const { return descriptor->key; }
+  /// The editor's kind: a spin box for numbers (whole ones for settings::isWhole()), a
+  /// checkbox for a Switch, a combo box for a Choice, a line edit for Text.
+  settings::FieldKind kind() const { return descriptor->kind; }
   /// Heading of the rows that belong together ("gravity norm"); empty for a row of its own. A
-  /// Toggle shows it as its checkbox's text.
+  /// Switch shows it as its checkbox's text.
   const std::string& caption() const { return descriptor->caption; }
   std::string label() const { return descriptor->description.label; }
   std::string meaning() const { return descriptor->description.meaning; }
   const std::vector<settings::ChoiceName>& choices() const { return descriptor->choices; }
 
   double number(const analysis::AnalysisSettings& s) const { return descriptor->number(s); }
-  void setNumber(analysis::AnalysisSettings& s, double value) const { descriptor->setNumber(s, value); }
+  void setNumber(analysis::AnalysisSettings& s, double value) const {
+    descriptor->setNumber(s, value);
+  }
   std::string text(const analysis::AnalysisSettings& s) const { return descriptor->text(s); }
   void setText(analysis::AnalysisSettings& s, const std::string& value) const {
     descriptor->setText(s, value);
@@ -76,13 +71,5 @@ const SettingsField* findSettingsField(std::string_view key);
 
 /// True when every field has the same value in `a` and `b` (doubles compared exactly).
 bool sameSettings(const analysis::AnalysisSettings& a, const analysis::AnalysisSettings& b);
-
-/// True when the field has the same value in `a` and `b`.
-bool sameValue(const SettingsField& field, const analysis::AnalysisSettings& a,
-               const analysis::AnalysisSettings& b);
-
-/// Copies the field's value from `from` into `to`.
-void copyValue(const SettingsField& field, const analysis::AnalysisSettings& from,
-               analysis::AnalysisSettings& to);
 
 }  // namespace puttkin::ui

@@ -41,6 +41,8 @@
 namespace puttkin::ui {
 namespace {
 
+using settings::FieldKind;
+
 // Merge ids of the field edits: one per row, so that consecutive edits of one editor (arrow
 // presses, wheel steps) become one undo step. Offset from 0 so as not to meet the small ids
 // other features of a shared stack are likely to use.
@@ -54,11 +56,6 @@ constexpr int kEditorMinimumWidth_px = 80;
 
 QString fromStd(const std::string& text) {
   return QString::fromStdString(text);
-}
-
-/// The number as the settings file writes it (shortest exact form), for tooltips.
-QString shortestText(double value) {
-  return QLocale::c().toString(value, 'g', QLocale::FloatingPointShortest);
 }
 
 /// A numeric editor that holds the exact double of the file and shows it in the field's
@@ -191,10 +188,12 @@ QString unitSuffix(const SettingsField& field) {
 
 /// The field's value in `settings` as a person reads it: "0.1 rad/s", "on", "plate-only".
 QString valueText(const SettingsField& field, const analysis::AnalysisSettings& settings) {
-  switch (field.kind) {
+  switch (field.kind()) {
     case FieldKind::Number:
-    case FieldKind::Integer: return shortestText(field.number(settings)) + unitSuffix(field);
-    case FieldKind::Toggle:
+    case FieldKind::Integer:
+    case FieldKind::Count:
+      return fromStd(settings::shortestText(field.number(settings))) + unitSuffix(field);
+    case FieldKind::Switch:
       return field.number(settings) != 0.0 ? QStringLiteral("on") : QStringLiteral("off");
     case FieldKind::Choice: {
       const char* name = field.descriptor->choiceName(static_cast<int>(field.number(settings)));
@@ -349,13 +348,13 @@ void SettingsPanel::setSettings(const analysis::AnalysisSettings& settings) {
 bool SettingsPanel::setNumber(const QString& key, double value) {
   const SettingsField* field = findSettingsField(key.toStdString());
   if (field == nullptr) return false;
-  if (field->kind != FieldKind::Number && field->kind != FieldKind::Integer) return false;
+  if (field->kind() != FieldKind::Number && !settings::isWhole(field->kind())) return false;
   const std::size_t row = rowOf(*field);
   const auto* editor = static_cast<const NumberSpinBox*>(rows_[row].editor);
   if (!std::isfinite(value) || value < editor->minimum() || value > editor->maximum()) {
     return false;
   }
-  if (field->kind == FieldKind::Integer && value != std::floor(value)) return false;
+  if (settings::isWhole(field->kind()) && value != std::floor(value)) return false;
   commitNumber(row, value);
   return true;
 }
@@ -363,7 +362,7 @@ bool SettingsPanel::setNumber(const QString& key, double value) {
 bool SettingsPanel::setEnabled(const QString& key, bool enabled) {
   const QString switchKey = key.endsWith(QLatin1String(".enabled")) ? key : key + ".enabled";
   const SettingsField* field = findSettingsField(switchKey.toStdString());
-  if (field == nullptr || field->kind != FieldKind::Toggle) return false;
+  if (field == nullptr || field->kind() != FieldKind::Switch) return false;
   commitNumber(rowOf(*field), enabled ? 1.0 : 0.0);
   return true;
 }
@@ -372,11 +371,11 @@ bool SettingsPanel::setString(const QString& key, const QString& value) {
   const SettingsField* field = findSettingsField(key.toStdString());
   if (field == nullptr) return false;
   const std::size_t row = rowOf(*field);
-  if (field->kind == FieldKind::Text) {
+  if (field->kind() == FieldKind::Text) {
     commitText(row, value);
     return true;
   }
-  if (field->kind != FieldKind::Choice) return false;
+  if (field->kind() != FieldKind::Choice) return false;
   for (const settings::ChoiceName& choice : field->choices()) {
     if (value == QLatin1String(choice.name)) {
       commitNumber(row, choice.value);
@@ -431,7 +430,7 @@ void SettingsPanel::resetGroup(std::size_t group) {
   const analysis::AnalysisSettings defaults;
   analysis::AnalysisSettings after = settings_;
   for (const SettingsField& field : settingsFieldTable().fields) {
-    if (field.group == group) copyValue(field, defaults, after);
+    if (field.group == group) settings::copyValue(*field.descriptor, defaults, after);
   }
   const QString title = fromStd(settingsFieldTable().groups[group]);
   pushChange(after, tr("Reset %1 to defaults").arg(title), kNoMerge);
@@ -507,7 +506,7 @@ void SettingsPanel::buildWidgets() {
 
     row.editor = createEditor(index);
     row.editor->setToolTip(toolTipOf(field));
-    if (field.kind == FieldKind::Toggle) {
+    if (field.kind() == FieldKind::Switch) {
       // The switch is the caption of its constraint's rows and greys them.
       row.label = row.editor;
       grid->addWidget(row.editor, gridRow, 0, 1, 2);
@@ -546,15 +545,16 @@ void SettingsPanel::buildWidgets() {
 
 QWidget* SettingsPanel::createEditor(std::size_t row) {
   const SettingsField& field = *rows_[row].field;
-  switch (field.kind) {
+  switch (field.kind()) {
     case FieldKind::Number:
-    case FieldKind::Integer: {
-      auto* spinBox = new NumberSpinBox(field.format, field.kind == FieldKind::Integer, this);
+    case FieldKind::Integer:
+    case FieldKind::Count: {
+      auto* spinBox = new NumberSpinBox(field.format, settings::isWhole(field.kind()), this);
       spinBox->setSuffix(unitSuffix(field));
       spinBox->setMinimumWidth(kEditorMinimumWidth_px);  // its size hint fits the widest value
       return spinBox;
     }
-    case FieldKind::Toggle: {
+    case FieldKind::Switch: {
       return new QCheckBox(fromStd(field.caption().empty() ? field.label() : field.caption()),
                            this);
     }
@@ -577,14 +577,15 @@ QWidget* SettingsPanel::createEditor(std::size_t row) {
 void SettingsPanel::connectEditor(std::size_t row) {
   // Only user actions commit: the refresh shows values with the editors' signals blocked.
   QWidget* editor = rows_[row].editor;
-  switch (rows_[row].field->kind) {
+  switch (rows_[row].field->kind()) {
     case FieldKind::Number:
     case FieldKind::Integer:
+    case FieldKind::Count:
       connect(static_cast<NumberSpinBox*>(editor),
               QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
               [this, row](double value) { commitNumber(row, value); });
       break;
-    case FieldKind::Toggle:
+    case FieldKind::Switch:
       connect(static_cast<QCheckBox*>(editor), &QCheckBox::clicked, this,
               [this, row](bool checked) { commitNumber(row, checked ? 1.0 : 0.0); });
       break;
@@ -612,13 +613,13 @@ void SettingsPanel::commitNumber(std::size_t row, double value) {
   const QString key = fromStd(field.key());
   QString text;
   int mergeId = kNoMerge;
-  if (field.kind == FieldKind::Toggle) {
+  if (field.kind() == FieldKind::Switch) {
     const QString constraint = key.left(key.lastIndexOf(QLatin1Char('.')));  // less ".enabled"
     text = (value != 0.0 ? tr("Enable %1") : tr("Disable %1")).arg(constraint);
   } else {
     text = tr("Set %1 to %2").arg(key, valueText(field, after));
     // A choice is one decision per pick; typing and stepping a number is one edit.
-    if (field.kind != FieldKind::Choice) mergeId = kMergeIdBase + static_cast<int>(row);
+    if (field.kind() != FieldKind::Choice) mergeId = kMergeIdBase + static_cast<int>(row);
   }
   pushChange(after, text, mergeId);
 }
@@ -662,7 +663,8 @@ void SettingsPanel::refreshWidgets() {
   const analysis::AnalysisSettings defaults;
   std::vector<bool> groupChanged(groupResetButtons_.size(), false);
   for (const FieldRow& row : rows_) {
-    if (!sameValue(*row.field, settings_, defaults)) groupChanged[row.field->group] = true;
+    if (!settings::sameValue(*row.field->descriptor, settings_, defaults))
+      groupChanged[row.field->group] = true;
   }
   bool anyChanged = false;
   for (std::size_t group = 0; group < groupResetButtons_.size(); ++group) {
@@ -677,12 +679,13 @@ void SettingsPanel::refreshRow(const FieldRow& row, bool hasProblem) {
   const SettingsField& field = *row.field;
   {
     const QSignalBlocker blocker(row.editor);
-    switch (field.kind) {
+    switch (field.kind()) {
       case FieldKind::Number:
       case FieldKind::Integer:
+      case FieldKind::Count:
         static_cast<NumberSpinBox*>(row.editor)->showValue(field.number(settings_));
         break;
-      case FieldKind::Toggle:
+      case FieldKind::Switch:
         static_cast<QCheckBox*>(row.editor)->setChecked(field.number(settings_) != 0.0);
         break;
       case FieldKind::Choice: {
@@ -700,7 +703,7 @@ void SettingsPanel::refreshRow(const FieldRow& row, bool hasProblem) {
   }
   // Bold: differs from the default. Red: named by the current problem.
   QFont font = row.label->font();
-  font.setBold(!sameValue(field, settings_, defaults));
+  font.setBold(!settings::sameValue(*field.descriptor, settings_, defaults));
   row.label->setFont(font);
   // Only the active and inactive text turn red, so that a greyed (disabled) row stays grey;
   // an empty palette inherits the panel's again.
