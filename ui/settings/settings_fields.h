@@ -35,7 +35,7 @@ struct SettingsField {
   const SchemaField* descriptor = nullptr;
   std::size_t group = 0;  ///< index into SettingsFieldTable::groups
   std::string unit;       ///< the unit as a person reads it ("m/s\u00b2"); empty for none
-  NumberFormat format;    ///< Number and Integer only
+  NumberFormat format;    ///< numbers only (Number, Integer, Count)
 
   const std::string& key() const { return descriptor->key; }
   /// The editor's kind: a spin box for numbers (whole ones for settings::isWhole()), a
