@@ -10,24 +10,10 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-void requireRowPerSample(const Trajectory& trajectory, const Eigen::MatrixX3d& rows,
-                         const char* what) {
-  if (rows.rows() != static_cast<Eigen::Index>(trajectory.size())) {
-    throw std::invalid_argument(std::string("trial series: the trajectory's ") + what + " has " +
-                                std::to_string(rows.rows()) + " rows for " +
-                                std::to_string(trajectory.size()) + " samples");
-  }
-  if (!trajectory.valid.empty() && trajectory.valid.size() != trajectory.size()) {
-    throw std::invalid_argument("trial series: the trajectory has " +
-                                std::to_string(trajectory.valid.size()) + " validity flags for " +
-                                std::to_string(trajectory.size()) + " samples");
-  }
-}
-
 }  // namespace
 
 std::vector<double> speed_m_s(const Trajectory& trajectory) {
-  requireRowPerSample(trajectory, trajectory.velocity_m_s, "velocity");
+  requireConsistentShape(trajectory, "trial series: the trajectory", kVelocityPart);
   std::vector<double> speeds(trajectory.size(), kNaN);
   for (std::size_t k = 0; k < trajectory.size(); ++k) {
     const Eigen::Vector3d velocity =
@@ -38,7 +24,7 @@ std::vector<double> speed_m_s(const Trajectory& trajectory) {
 }
 
 double addressHeight_m(const Trajectory& trajectory, const estimation::SampleRange& address) {
-  requireRowPerSample(trajectory, trajectory.position_m, "position");
+  requireConsistentShape(trajectory, "trial series: the trajectory", kPositionPart);
   if (address.begin > address.end || address.end > trajectory.size()) {
     throw std::invalid_argument("trial series: address samples [" + std::to_string(address.begin) +
                                 ", " + std::to_string(address.end) + ") are not within the " +

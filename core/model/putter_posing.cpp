@@ -18,16 +18,6 @@ constexpr double kSamePoint_m = 1e-6;
 // Half the smallest head box edge (m), so that a degenerate head is still visible.
 constexpr double kMinHeadHalfSize_m = 0.005;
 
-void requireSameSizes(const Trajectory& trajectory, const char* caller) {
-  const std::size_t n = trajectory.size();
-  if (trajectory.orientation.size() != n ||
-      trajectory.position_m.rows() != static_cast<Eigen::Index>(n) ||
-      (!trajectory.valid.empty() && trajectory.valid.size() != n)) {
-    throw std::invalid_argument(std::string(caller) +
-                                ": the trajectory's containers differ in size");
-  }
-}
-
 /// A sample holds a pose: marked valid and finite (a marker reference fills gaps with NaN).
 bool holdsPose(const Trajectory& trajectory, std::size_t sample) {
   const auto row = static_cast<Eigen::Index>(sample);
@@ -58,7 +48,8 @@ Eigen::Isometry3d basePoseFromSensor(const PutterModel& model, std::size_t senso
 
 Eigen::Isometry3d sensorPoseAt(const Trajectory& trajectory, double time_s) {
   if (trajectory.size() == 0) throw std::invalid_argument("sensorPoseAt: empty trajectory");
-  requireSameSizes(trajectory, "sensorPoseAt");
+  requireConsistentShape(trajectory, "sensorPoseAt: the trajectory",
+                         kOrientationPart | kPositionPart);
   if (!std::isfinite(time_s)) throw std::invalid_argument("sensorPoseAt: time is not finite");
 
   // The valid samples around time_s: `before` at or before it, `after` after it.
@@ -148,7 +139,8 @@ Eigen::Vector2d mainHorizontalDirection(const Eigen::MatrixX3d& positions_m) {
 
 Eigen::MatrixX3d headCentrePath(const PutterModel& model, std::size_t sensor,
                                 const Trajectory& trajectory) {
-  requireSameSizes(trajectory, "headCentrePath");
+  requireConsistentShape(trajectory, "headCentrePath: the trajectory",
+                         kOrientationPart | kPositionPart);
   const PutterFrames frames = forwardKinematics(model, zeroPose(model));
   const Eigen::Isometry3d baseToSensor = frames.sensors.at(sensor).inverse(Eigen::Isometry);
   const Eigen::Vector3d headCentreInBase_m = frames.links.back().translation();

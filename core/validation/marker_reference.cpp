@@ -321,10 +321,7 @@ MarkerReference computeMarkerReference(const model::PutterModel& model,
 std::vector<double> angularSpeed_rad_s(const Trajectory& trajectory, double baseline_s) {
   validateBaseline(baseline_s);
   const std::size_t samples = trajectory.size();
-  if (trajectory.orientation.size() != samples) {
-    throw std::invalid_argument("angular speed: " + std::to_string(samples) + " times but " +
-                                std::to_string(trajectory.orientation.size()) + " orientations");
-  }
+  requireConsistentShape(trajectory, "angular speed: the trajectory", kOrientationPart);
   std::vector<double> speed(samples, kNaN);
   if (samples < 3) return speed;
   const double period_s =
