@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "core/common/units.h"
 #include "core/estimation/strapdown.h"
@@ -162,11 +163,10 @@ StrokeProblem::StrokeProblem(const EstimationInput& input, const PipelineSetting
       settings_(settings),
       start_(std::move(start)) {
   const std::size_t sensorCount = input.imus.size();
-  if (sensorCount < 2 || input.model.sensors.size() != sensorCount ||
-      start_.size() != sensorCount) {
-    throw std::invalid_argument(
-        "stroke problem: needs one recording and one start point per "
-        "model sensor, and at least two sensors");
+  checkSensorCount(input.model, sensorCount);
+  if (start_.size() != sensorCount) {
+    throw std::invalid_argument("stroke problem: " + std::to_string(start_.size()) +
+                                " start points for " + std::to_string(sensorCount) + " sensors");
   }
   for (std::size_t sensor = 0; sensor < sensorCount; ++sensor) {
     for (int component = 0; component < kParametersPerSensor; ++component) {

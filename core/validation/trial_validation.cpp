@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/estimation/pipeline.h"
+
 namespace puttkin::validation {
 namespace {
 
@@ -15,12 +17,7 @@ constexpr double kTimeTolerance_s = 1e-6;
 
 void validateImus(const model::PutterModel& model, const std::vector<ImuRecording>& imus,
                   const ValidationSettings& settings) {
-  if (imus.size() != model.sensors.size()) {
-    throw std::invalid_argument("trial validation: " + std::to_string(imus.size()) +
-                                " IMU recordings for " + std::to_string(model.sensors.size()) +
-                                " model sensors");
-  }
-  if (imus.empty()) throw std::invalid_argument("trial validation: the model has no sensor");
+  estimation::checkSensorCount(model, imus.size());
   const ImuRecording& first = imus.front();
   for (std::size_t s = 0; s < imus.size(); ++s) {
     const ImuRecording& imu = imus[s];

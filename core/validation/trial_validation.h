@@ -61,10 +61,10 @@ struct PipelineValidation {
 /// (`imus` in model sensor order, sample-aligned; the IMU clock is the first one's time_s). A
 /// sync that fails on the data (any status but Ok, including Ambiguous and PeakAtSearchLimit)
 /// is reported in `sync`, not thrown, and leaves every onImuClock sample invalid. Throws
-/// std::invalid_argument as computeMarkerReference() and findTimeOffset() do for invalid
-/// input, and when the IMU count differs from the model's sensors, an IMU has no gyroscope row
-/// per sample, the IMUs are not sample-aligned (count, rate or times), or
-/// syncSpeedBaseline_s is not positive.
+/// std::invalid_argument as computeMarkerReference(), findTimeOffset() and
+/// estimation::checkSensorCount() (the estimates it is for need at least two sensors) do for
+/// invalid input, and when an IMU has no gyroscope row per sample, the IMUs are not
+/// sample-aligned (count, rate or times), or syncSpeedBaseline_s is not positive.
 TrialReference prepareReference(const model::PutterModel& model, const MarkerRecording& markers,
                                 const std::vector<ImuRecording>& imus,
                                 const ValidationSettings& settings = {});
