@@ -4,8 +4,10 @@
 //
 // The quaternion pair is templated so that one implementation serves doubles and Ceres Jets
 // (the fused smoother's residuals): it uses only arithmetic, sqrt, sin, cos and atan2, found
-// by argument-dependent lookup. The matrix pair is Eigen's AngleAxis; it is not written as the
-// quaternion pair plus a conversion because that rounds differently in the last bit.
+// by argument-dependent lookup. The matrix pair, and a double-precision quaternion exp, go
+// through Eigen's AngleAxis (angleAxisFromRotationVector); they are not written as the
+// templated pair plus a conversion because that rounds differently in the last bit, and
+// written results (the validation's error metrics, simulated files) were made with these.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -54,12 +56,30 @@ inline Eigen::Vector3d rotationVector(const Eigen::Matrix3d& rotation) {
   return angleAxis.angle() * angleAxis.axis();
 }
 
+/// The rotation vector `phi_rad` (rad, any length) as an angle |phi_rad| about the axis
+/// phi_rad / |phi_rad|; angle 0 about x below 1e-300 rad, where that axis is not finite.
+inline Eigen::AngleAxisd angleAxisFromRotationVector(const Eigen::Vector3d& phi_rad) {
+  const double angle_rad = phi_rad.norm();
+  if (angle_rad < 1e-300) return Eigen::AngleAxisd(0.0, Eigen::Vector3d::UnitX());
+  return Eigen::AngleAxisd(angle_rad, phi_rad / angle_rad);
+}
+
 /// The rotation matrix of the rotation vector `phi_rad` (rad, any length); the identity for
 /// a zero vector.
 inline Eigen::Matrix3d rotationMatrixFromVector(const Eigen::Vector3d& phi_rad) {
-  const double angle_rad = phi_rad.norm();
-  if (angle_rad < 1e-300) return Eigen::Matrix3d::Identity();
-  return Eigen::AngleAxisd(angle_rad, phi_rad / angle_rad).toRotationMatrix();
+  return angleAxisFromRotationVector(phi_rad).toRotationMatrix();
+}
+
+/// The unit quaternion of the rotation vector `phi_rad` (rad, any length) through
+/// angleAxisFromRotationVector, so that it rounds as rotationMatrixFromVector does; below
+/// 1e-12 rad the first-order (1, phi_rad / 2), normalised. For doubles only; the templated
+/// quaternionFromRotationVector rounds differently in the last bit.
+inline Eigen::Quaterniond quaternionFromRotationVectorViaAngleAxis(const Eigen::Vector3d& phi_rad) {
+  if (phi_rad.norm() < 1e-12) {
+    return Eigen::Quaterniond(1.0, 0.5 * phi_rad.x(), 0.5 * phi_rad.y(), 0.5 * phi_rad.z())
+        .normalized();
+  }
+  return Eigen::Quaterniond(angleAxisFromRotationVector(phi_rad));
 }
 
 }  // namespace puttkin

@@ -52,18 +52,6 @@ Eigen::Vector3d cubic(const std::vector<double>& time_s, const Support& support,
          (u3 - u2) * h * slopeB;
 }
 
-// The orientation cubic's way back from the tangent space. Not rotation.h's
-// quaternionFromRotationVector: the two round differently in the last bit, which changes the
-// digits of every written error metric; this is the one the outputs were made with.
-Eigen::Quaterniond exponential(const Eigen::Vector3d& rotation_rad) {
-  const double angle = rotation_rad.norm();
-  if (angle < 1e-12)
-    return Eigen::Quaterniond(1.0, 0.5 * rotation_rad.x(), 0.5 * rotation_rad.y(),
-                              0.5 * rotation_rad.z())
-        .normalized();
-  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, rotation_rad / angle));
-}
-
 void validate(const Trajectory& reference, const ResampleOptions& options) {
   requireConsistentShape(reference, "resample: the reference");
   for (std::size_t j = 1; j < reference.size(); ++j) {
@@ -147,7 +135,7 @@ Trajectory resampleOntoImuClock(const Trajectory& reference, const std::vector<d
         }).transpose();
     const Eigen::Quaterniond& startOrientation = reference.orientation[support.a];
     resampled.orientation[k] =
-        (startOrientation * exponential(at([&](std::size_t j) {
+        (startOrientation * quaternionFromRotationVectorViaAngleAxis(at([&](std::size_t j) {
            return rotationVector(startOrientation.conjugate() * reference.orientation[j]);
          })))
             .normalized();

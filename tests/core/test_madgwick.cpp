@@ -1,3 +1,4 @@
+#include "core/common/rotation.h"
 #include "core/common/units.h"
 #include "core/estimation/madgwick.h"
 
@@ -37,13 +38,6 @@ Eigen::Vector3d restingSpecificForce(const Eigen::Quaterniond& sensorToWorld) {
 double tiltError_rad(const Eigen::Quaterniond& sensorToWorld, const Eigen::Vector3d& acc_m_s2) {
   const Eigen::Vector3d up = sensorToWorld.conjugate() * Eigen::Vector3d::UnitZ();
   return std::atan2(up.cross(acc_m_s2).norm(), up.dot(acc_m_s2));
-}
-
-/// Rotation by the rotation vector `rotation_rad` (exponential map).
-Eigen::Quaterniond fromRotationVector(const Eigen::Vector3d& rotation_rad) {
-  const double angle_rad = rotation_rad.norm();
-  if (angle_rad == 0.0) return Eigen::Quaterniond::Identity();
-  return Eigen::Quaterniond(Eigen::AngleAxisd(angle_rad, rotation_rad / angle_rad));
 }
 
 MadgwickParams<double> paramsWith(double beta_rad_s, GyroIntegration integration) {
@@ -163,7 +157,9 @@ SyntheticMotion simulate(const BodyRate& rate, const Eigen::Quaterniond& start) 
     if (k > 0) {
       for (int s = 0; s < kStepsPerSample; ++s) {
         const double midpoint_s = t_s - kSamplePeriod_s + (s + 0.5) * step_s;
-        orientation = (orientation * fromRotationVector(rateAt(midpoint_s) * step_s)).normalized();
+        orientation =
+            (orientation * quaternionFromRotationVectorViaAngleAxis(rateAt(midpoint_s) * step_s))
+                .normalized();
       }
     }
     motion.truth.push_back(orientation);
@@ -204,7 +200,8 @@ TEST(MadgwickGyroIntegration, ConstantRateWithBetaZeroFollowsTheExactRotation) {
   for (std::size_t k = 0; k < kSamples; k += 100) {
     const double t_s = static_cast<double>(k) * kSamplePeriod_s;
     ASSERT_LT(
-        angleBetween_deg(motion.truth[k], kTiltedStart * fromRotationVector(rate_rad_s * t_s)),
+        angleBetween_deg(motion.truth[k],
+                         kTiltedStart * quaternionFromRotationVectorViaAngleAxis(rate_rad_s * t_s)),
         1e-9);
   }
   EXPECT_LT(maxGyroIntegrationError_deg(motion, GyroIntegration::IntervalMean), 0.05);

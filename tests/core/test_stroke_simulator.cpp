@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/rotation.h"
 #include "core/common/units.h"
 #include "core/io/c3d_writer.h"
 #include "core/io/file_format.h"
@@ -30,12 +31,6 @@ TrialSimulationSettings perfectSettings() {
   settings.ring.accPerHeadSpeed_m_s2_per_m_s = 0.0;  // the ring is not rigid motion
   settings.ring.gyroPerHeadSpeed_rad_s_per_m_s = 0.0;
   return settings;
-}
-
-Eigen::Quaterniond exponential(const Eigen::Vector3d& rotation_rad) {
-  const double angle = rotation_rad.norm();
-  if (angle < 1e-300) return Eigen::Quaterniond::Identity();
-  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, rotation_rad / angle));
 }
 
 // A fourth-order strapdown integrator for interval-mean samples (sample k is the mean over
@@ -73,7 +68,7 @@ IntegrationError integrateAgainstTruth(const ImuRecording& imu, const SensorTrut
     const Eigen::Vector3d increment =
         (9.0 * (rate(k - 1) + rate(k)) - rate(k - 2) - rate(k + 1)) * dt / 16.0 +
         rate(k - 1).cross(rate(k)) * dt * dt / 12.0;
-    q = (q * exponential(increment)).normalized();
+    q = (q * quaternionFromRotationVectorViaAngleAxis(increment)).normalized();
     p += halfStepVelocity * dt;
     halfStepVelocity += (q * rotatingMean(k) + gravity) * dt;
     const auto i = static_cast<std::size_t>(k);

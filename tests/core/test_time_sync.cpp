@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/common/rotation.h"
 #include "core/common/units.h"
 #include "core/io/putter_model_json.h"
 #include "core/sim/stroke_simulator.h"
@@ -30,12 +31,6 @@ constexpr double kReferenceOrientationNoise_rad = 0.01 * kDegToRad;
 
 model::PutterModel nominalPutter() {
   return model::loadPutterModel(test::bundledPutterModelFile()).model;
-}
-
-Eigen::Quaterniond exponential(const Eigen::Vector3d& rotation_rad) {
-  const double angle = rotation_rad.norm();
-  if (angle < 1e-300) return Eigen::Quaterniond::Identity();
-  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, rotation_rad / angle));
 }
 
 // The SP angular speed the marker reference gives for `sensor`: the truth orientation (IMU
@@ -60,8 +55,8 @@ std::vector<double> markerAngularSpeed(const sim::SimulatedTrial& trial, std::si
     const auto k = std::min(static_cast<std::size_t>(position), truth.size() - 2);
     const Eigen::Quaterniond exact =
         truth[k].slerp(position - static_cast<double>(k), truth[k + 1]);
-    reference.orientation.push_back(exact *
-                                    exponential({noise(random), noise(random), noise(random)}));
+    reference.orientation.push_back(exact * quaternionFromRotationVectorViaAngleAxis(
+                                                {noise(random), noise(random), noise(random)}));
   }
   reference.valid.assign(frames, true);
   const auto gapLength = static_cast<std::size_t>(0.1 * spRate_hz);
