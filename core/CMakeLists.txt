@@ -209,6 +209,7 @@ puttkin_core_layer(sim DEPENDS session io model data common SOURCES
   quintic.h
   session_writer.cpp
   session_writer.h
+  simulator_degrees.h
   stroke_motion.cpp
   stroke_motion.h
   stroke_simulator.cpp

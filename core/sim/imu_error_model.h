@@ -7,21 +7,22 @@
 #include <cstdint>
 #include <random>
 
+#include "core/sim/simulator_degrees.h"
+
 namespace puttkin::sim {
 
-/// Error magnitudes of one IMU type (1-sigma unless stated). SI units. The degree conversions
-/// keep their 15-digit pi: kDegToRad (units.h) differs in the last bit and would change every
-/// simulated session.
+/// Error magnitudes of one IMU type (1-sigma unless stated). SI units; the degrees convert with
+/// the error model's own pi (simulator_degrees.h says why).
 struct ImuErrorModel {
-  double gyroNoiseDensity_rad_s_rtHz = 0.01 * 3.14159265358979 / 180.0;  ///< 0.01 deg/s/rtHz
-  double accNoiseDensity_m_s2_rtHz = 200e-6 * 9.80665;                   ///< 200 ug/rtHz
-  double gyroTurnOnBias_rad_s = 0.2 * 3.14159265358979 / 180.0;          ///< residual after warm-up
+  double gyroNoiseDensity_rad_s_rtHz = simulatorRadians(0.01, kErrorModelPi);  ///< 0.01 deg/s/rtHz
+  double accNoiseDensity_m_s2_rtHz = 200e-6 * 9.80665;                         ///< 200 ug/rtHz
+  double gyroTurnOnBias_rad_s = simulatorRadians(0.2, kErrorModelPi);  ///< residual after warm-up
   double accTurnOnBias_m_s2 = 0.02;      ///< accelerometer calibration residual
   double gyroBiasWalk_rad_s_rts = 5e-6;  ///< drift of the bias; ~10 deg/h over a minute
   double accBiasWalk_m_s2_rts = 1e-4;    ///< ~0.1 mg stability over a minute
   double scaleFactor = 1e-3;             ///< relative scale error per axis
-  double misalignment_rad = 0.1 * 3.14159265358979 / 180.0;  ///< axis alignment error
-  double gyroFullScale_rad_s = 2000.0 * 3.14159265358979 / 180.0;
+  double misalignment_rad = simulatorRadians(0.1, kErrorModelPi);  ///< axis alignment error
+  double gyroFullScale_rad_s = simulatorRadians(2000.0, kErrorModelPi);
   double accFullScale_m_s2 = 160.0;
 
   /// No errors at all (full-scale clipping kept): the kinematic truth, averaged.

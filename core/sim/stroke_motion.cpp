@@ -5,6 +5,7 @@
 #include <random>
 
 #include "core/common/units.h"
+#include "core/sim/simulator_degrees.h"
 
 namespace puttkin::sim {
 namespace {
@@ -33,10 +34,8 @@ StrokeProfile randomStrokeProfile(std::uint64_t seed) {
   profile.finish_s = uniform(random, 1.8, 2.6);
   profile.impactSpeedLoss = uniform(random, 0.02, 0.06);
   profile.faceRotationPerRad = uniform(random, 0.05, 0.2);
-  // x * kPi / 180, not x * kDegToRad: the latter rounds differently and would change every
-  // simulated session in the last digit.
-  profile.faceAtImpact_rad = uniform(random, -1.5, 1.5) * kPi / 180.0;
-  profile.pathAngle_rad = uniform(random, -2.0, 2.0) * kPi / 180.0;
+  profile.faceAtImpact_rad = simulatorRadians(uniform(random, -1.5, 1.5));
+  profile.pathAngle_rad = simulatorRadians(uniform(random, -2.0, 2.0));
   profile.sway_m = uniform(random, 0.0, 0.008);
   profile.tremorHeadSpeed_m_s = uniform(random, 0.0008, 0.0025);
   profile.pivotToHead_m = uniform(random, 1.15, 1.35);

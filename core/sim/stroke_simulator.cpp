@@ -7,6 +7,7 @@
 
 #include "core/common/rotation.h"
 #include "core/common/units.h"
+#include "core/sim/simulator_degrees.h"
 
 namespace puttkin::sim {
 namespace {
@@ -180,8 +181,8 @@ SimulatedTrial simulateTrial(const model::PutterModel& putter,
   const StrokeMotion motion(truth.profile, random());
   truth.phases = motion.phases();
   truth.truthRate_hz = settings.truthRate_hz;
-  const Placement placement = placeAtAddress(
-      putter, truth.profile, uniform(random, 0.0, 4.0) * kPi / 180.0);  // as in stroke_motion.cpp
+  const Placement placement =
+      placeAtAddress(putter, truth.profile, simulatorRadians(uniform(random, 0.0, 4.0)));
   if (settings.randomMatPlacement) truth.labFromMat = randomLabFromMat(random);
 
   const double dt = 1.0 / settings.imuRate_hz;
@@ -292,7 +293,7 @@ MarkerRecording simulateStaticCapture(const model::PutterModel& putter,
   still.address_s = duration_s + 1.0;  // only the address (tremor) part is captured
   const StrokeMotion motion(still, random());
   const Placement placement =
-      placeAtAddress(putter, still, uniform(random, 0.0, 4.0) * kPi / 180.0);
+      placeAtAddress(putter, still, simulatorRadians(uniform(random, 0.0, 4.0)));
   const Eigen::Isometry3d labFromMat =
       settings.randomMatPlacement ? randomLabFromMat(random) : Eigen::Isometry3d::Identity();
   return captureMarkers(putter, motion, placement, labFromMat, settings.markers, 0.0, duration_s,
