@@ -1,6 +1,6 @@
-// Pipeline speed (issues 4 and 7). Targets, two IMUs, a 6 s trial at 100 Hz: proposed
-// pipeline median <= 0.2 s; fused smoother (its proposed start included) <= 1 s. Also where
-// the time goes: one filter + strapdown pass with Jets (what every evaluation runs per IMU),
+// Pipeline speed (docs/PIPELINES.md, docs/FUSED_SMOOTHER.md). Targets, two IMUs, a 6 s trial at 100
+// Hz: proposed pipeline median <= 0.2 s; fused smoother (its proposed start included) <= 1 s. Also
+// where the time goes: one filter + strapdown pass with Jets (what every evaluation runs per IMU),
 // one evaluation of objective, constraints and all their derivatives, and each pipeline whole.
 // Run: build/release/tests/bench/puttkin_bench_pipelines --benchmark_repetitions=7
 
