@@ -52,10 +52,13 @@ add_library(puttkin_ui STATIC
   session/import_dialog.h
   session/session_document.cpp
   session/session_document.h
+  session/session_editor.cpp
+  session/session_editor.h
   session/session_files.cpp
   session/session_files.h
   session/session_panel.cpp
   session/session_panel.h
+  session/snapshot_command.h
   settings/settings_fields.cpp
   settings/settings_fields.h
   settings/settings_panel.cpp

@@ -158,6 +158,36 @@ class ControllerTest : public QObject {
     QVERIFY(document.trials()[1].stale);
   }
 
+  void aResultOfInputsEditedDuringTheRunStaysStale() {
+    SampleSession sample;
+    SessionDocument& document = sample.document;
+    RunController controller(&document, &sample.progress);
+    QSignalSpy finished(&controller, &RunController::finished);
+    QUndoStack undoStack;
+    puttkin::estimation::PhaseOverride phases;
+    phases.swingBegin_s = 1.25;
+
+    // A settings edit while trial 1 runs: its result comes in computed from the old ones.
+    QVERIFY(controller.start({1}, {QStringLiteral("standard")}));
+    document.setSettings(document.settings());
+    QVERIFY(finished.wait(60000));
+    QVERIFY(document.trials()[1].analysis != nullptr);
+    QVERIFY(document.trials()[1].stale);
+
+    // An edit of trial 0 made before the run and undone during it: the same.
+    undoStack.push(document.trialPhasesEdit(0, phases, QStringLiteral("Move")).release());
+    QVERIFY(controller.start({0}, {QStringLiteral("standard")}));
+    undoStack.undo();
+    QVERIFY(finished.wait(60000));
+    QVERIFY(document.trials()[0].analysis != nullptr);
+    QVERIFY(document.trials()[0].stale);
+
+    // Nothing edited: fresh.
+    QVERIFY(controller.start({1}, {QStringLiteral("standard")}));
+    QVERIFY(finished.wait(60000));
+    QVERIFY(!document.trials()[1].stale);
+  }
+
   void theExportWritesWhatTheBatchCommandWrites() {
     SampleSession sample;
     SessionDocument& document = sample.document;

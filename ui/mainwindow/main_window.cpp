@@ -19,19 +19,16 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
-#include <QUndoCommand>
 #include <QUndoStack>
 #include <QUrl>
 #include <QVBoxLayout>
 
 #include <exception>
 #include <filesystem>
+#include <optional>
 
 #include "core/common/resources.h"
-#include "core/estimation/fused_smoother.h"
 #include "core/estimation/pipeline.h"
-#include "core/io/file_format.h"
-#include "core/io/putter_model_json.h"
 #include "core/session/session_analysis.h"
 #include "ui/mainwindow/trial_display.h"
 #include "ui/model/model_panel.h"
@@ -40,7 +37,7 @@
 #include "ui/run/export_controller.h"
 #include "ui/run/run_controller.h"
 #include "ui/run/status_progress.h"
-#include "ui/session/import_dialog.h"
+#include "ui/session/session_editor.h"
 #include "ui/session/session_files.h"
 #include "ui/session/session_panel.h"
 #include "ui/settings/settings_panel.h"
@@ -54,6 +51,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   document_ = new SessionDocument(this);
   undoStack_ = new QUndoStack(this);
   sessionFiles_ = new SessionFiles(document_, undoStack_, this);
+  sessionEditor_ = new SessionEditor(document_, undoStack_, this);
   statusProgress_ = new StatusProgress(statusBar());
   runController_ = new RunController(document_, statusProgress_, this);
   exportController_ = new ExportController(document_, statusProgress_, this);
@@ -66,6 +64,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connectDocument();
   connectPanels();
   connectControllers();
+  connectEditor();
   defaultState_ = saveState();
   restoreLayout();
   resize(1500, 950);
@@ -84,7 +83,7 @@ AnalysisRunner* MainWindow::runner() const {
   return runController_->runner();
 }
 
-void MainWindow::createPanels() {
+void MainWindow::createCentre() {
   auto* centre = new QWidget(this);
   putterView_ = new PutterView(centre);
   playbackBar_ = new PlaybackBar(centre);
@@ -94,7 +93,10 @@ void MainWindow::createPanels() {
   centreLayout->addWidget(putterView_, 1);
   centreLayout->addWidget(playbackBar_);
   setCentralWidget(centre);
+}
 
+void MainWindow::createPanels() {
+  createCentre();
   auto addDock = [this](const QString& title, const QString& name, QWidget* content,
                         Qt::DockWidgetArea area) {
     auto* dock = new QDockWidget(title, this);
@@ -404,6 +406,18 @@ void MainWindow::connectControllers() {
           });
 }
 
+void MainWindow::connectEditor() {
+  connect(sessionEditor_, &SessionEditor::message, this, &MainWindow::log);
+  connect(sessionEditor_, &SessionEditor::problem, this, &MainWindow::showError);
+  connect(sessionEditor_, &SessionEditor::phasesRefused, this, [this](int trial) {
+    trialPlots_->setPhaseOverride(  // the dragged handle goes back
+        document_->session().trials.at(static_cast<std::size_t>(trial)).phases);
+  });
+  sessionEditor_->setModelReplacer([this](const model::PutterModel& model, const QString& text) {
+    modelPanel_->replaceModel(model, text);
+  });
+}
+
 void MainWindow::restoreLayout() {
   QSettings settings;
   restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
@@ -443,28 +457,9 @@ void MainWindow::setInteractive(bool interactive) {
 }
 
 bool MainWindow::importRecording(const QString& path, bool askUser) {
-  io::Recording recording;
-  try {
-    recording = io::readRecordingFile(path.toStdString());
-  } catch (const std::exception& error) {
-    showError(tr("Import recording"), QString::fromLocal8Bit(error.what()));
-    return false;
-  }
-  ImportDialog dialog(path, recording, document_->model(), document_->session(),
-                      sessionPanel_->currentTrial(), this);
-  if (askUser && dialog.exec() != QDialog::Accepted) return false;
-  const ImportPlacement placement = dialog.placement();
-  if (placement.trial < 0 && placement.newTrialName.isEmpty()) {
-    showError(tr("Import recording"), tr("The new trial needs a name."));
-    return false;
-  }
-  undoStack_->push(document_
-                       ->recordingEdit(QFileInfo(path).absoluteFilePath().toStdString(),
-                                       std::holds_alternative<ImuRecording>(recording), placement,
-                                       tr("Import %1").arg(QFileInfo(path).fileName()))
-                       .release());
   const int trial =
-      placement.trial < 0 ? static_cast<int>(document_->trialCount()) - 1 : placement.trial;
+      sessionEditor_->importRecording(path, askUser, sessionPanel_->currentTrial(), this);
+  if (trial < 0) return false;
   sessionPanel_->setCurrentTrial(trial);
   log(tr("Imported %1 into %2")
           .arg(path, QString::fromStdString(
@@ -473,34 +468,16 @@ bool MainWindow::importRecording(const QString& path, bool askUser) {
 }
 
 bool MainWindow::importStaticCapture(const QString& path) {
-  try {
-    (void)io::readMarkerFile(path.toStdString());  // refuse unreadable captures up front
-  } catch (const std::exception& error) {
-    showError(tr("Import static capture"), QString::fromLocal8Bit(error.what()));
-    return false;
-  }
-  undoStack_->push(document_
-                       ->staticCaptureEdit(QFileInfo(path).absoluteFilePath().toStdString(),
-                                           tr("Static capture %1").arg(QFileInfo(path).fileName()))
-                       .release());
+  if (!sessionEditor_->importStaticCapture(path)) return false;
   modelPanel_->setStaticCapture(QFileInfo(path).absoluteFilePath());
   modelPanel_->calibrate();
   return true;
 }
 
 bool MainWindow::importPutterModel(const QString& path) {
-  model::PutterModel model;
-  try {
-    model = model::loadPutterModel(path.toStdString()).model;
-  } catch (const std::exception& error) {
-    showError(tr("Import putter model"), QString::fromLocal8Bit(error.what()));
-    return false;
-  }
-  undoStack_->push(document_
-                       ->modelFileEdit(QFileInfo(path).absoluteFilePath().toStdString(),
-                                       tr("Putter model %1").arg(QFileInfo(path).fileName()))
-                       .release());
-  modelPanel_->setModel(model);  // the panel's modelChanged updates document and view
+  const std::optional<model::PutterModel> model = sessionEditor_->importPutterModel(path);
+  if (!model) return false;
+  modelPanel_->setModel(*model);  // the panel's modelChanged updates document and view
   return true;
 }
 
@@ -600,91 +577,19 @@ void MainWindow::showTrial(int trial) {
 }
 
 bool MainWindow::setPhaseBoundary(int trial, estimation::PhaseBoundary boundary, double time_s) {
-  const auto index = static_cast<std::size_t>(trial);
-  if (trial < 0 || index >= document_->trialCount()) return false;
-  const std::shared_ptr<const analysis::TrialAnalysis> analysis =
-      document_->trials()[index].analysis;
-  const QString what = QString::fromLatin1(estimation::toString(boundary));
-  if (!analysis || analysis->input.imus.size() < 2) {
-    showError(tr("Phase boundary"), tr("Run the trial once before moving its %1.").arg(what));
-    return false;
-  }
-  estimation::PhaseOverride phases = document_->session().trials[index].phases;
-  estimation::boundaryTime(phases, boundary) = time_s;
-  try {
-    document_->checkTrialPhases(index, phases);
-  } catch (const std::exception& error) {
-    showError(tr("Phase boundary"), QString::fromStdString(error.what()));
-    trialPlots_->setPhaseOverride(document_->session().trials[index].phases);  // handles back
-    return false;
-  }
-  undoStack_->push(
-      document_
-          ->trialPhasesEdit(index, phases, tr("Move %1 to %2 s").arg(what).arg(time_s, 0, 'f', 3))
-          .release());
-  log(tr("%1: %2 set by hand to %3 s (results stale)")
-          .arg(QString::fromStdString(document_->session().trials[index].name), what)
-          .arg(time_s, 0, 'f', 3));
-  return true;
-}
-
-bool MainWindow::applyFusedMountCorrection() {
-  const estimation::PipelineResult* fused = document_->freshFusedResult(shownTrial_);
-  if (fused == nullptr) {
-    showError(tr("Mount correction"),
-              tr("Run the fused pipeline on the selected trial first (again, when its results "
-                 "are stale): it estimates the mounts of the current model."));
-    return false;
-  }
-  const std::string& trial =
-      document_->trials()[static_cast<std::size_t>(shownTrial_)].analysis->trialName;
-  return replaceModelWithMountCorrections(
-      fused->mountCorrections, tr("%1's fused estimate").arg(QString::fromStdString(trial)));
-}
-
-bool MainWindow::applySessionMountCorrection() {
-  const analysis::SessionMountCorrection pooled = document_->sessionMountCorrection();
-  if (pooled.trials.empty()) {
-    showError(tr("Mount correction"),
-              tr("Run the fused pipeline on the session's trials first (again, when their "
-                 "results are stale): the session's correction is the median over the trials "
-                 "whose fused solve converged with the current model."));
-    return false;
-  }
-  const QString origin =
-      pooled.trials.size() == 1
-          ? tr("%1's fused estimate").arg(QString::fromStdString(pooled.trials.front()))
-          : tr("the median of %1 trials' fused estimates").arg(pooled.trials.size());
-  return replaceModelWithMountCorrections(pooled.corrections, origin);
-}
-
-bool MainWindow::replaceModelWithMountCorrections(
-    const std::vector<estimation::MountCorrection>& corrections, const QString& origin) {
-  try {
-    modelPanel_->replaceModel(estimation::applyMountCorrections(document_->model(), corrections),
-                              tr("Mount correction from %1").arg(origin));
-  } catch (const std::exception& error) {
-    showError(tr("Mount correction"), QString::fromStdString(error.what()));
-    return false;
-  }
-  for (const estimation::MountCorrection& mount : corrections) {
-    log(tr("Model: %1 mount turned by %2 deg (from %3); every trial is stale")
-            .arg(QString::fromStdString(mount.sensor))
-            .arg(mount.rotation_deg.norm(), 0, 'f', 2)
-            .arg(origin));
-  }
-  return true;
+  return sessionEditor_->setPhaseBoundary(trial, boundary, time_s);
 }
 
 void MainWindow::resetPhaseBoundaries() {
-  const int trial = shownTrial_;
-  if (trial < 0 || static_cast<std::size_t>(trial) >= document_->trialCount() ||
-      document_->session().trials[static_cast<std::size_t>(trial)].phases.empty()) {
-    return;
-  }
-  undoStack_->push(
-      document_->trialPhasesEdit(static_cast<std::size_t>(trial), {}, tr("Reset phase boundaries"))
-          .release());
+  sessionEditor_->resetPhaseBoundaries(shownTrial_);
+}
+
+bool MainWindow::applyFusedMountCorrection() {
+  return sessionEditor_->applyFusedMountCorrection(shownTrial_);
+}
+
+bool MainWindow::applySessionMountCorrection() {
+  return sessionEditor_->applySessionMountCorrection();
 }
 
 void MainWindow::refreshSessionPlots() {

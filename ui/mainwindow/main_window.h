@@ -1,7 +1,8 @@
 #pragma once
 // The workstation's main window: assembles the panels (session, 3D view with playback,
 // settings, putter model, plots, log) and the controllers (RunController: the pipelines in a
-// worker; ExportController: results and report) around one SessionDocument and one undo
+// worker; ExportController: results and report; SessionEditor: imports, phase boundaries,
+// mount corrections) around one SessionDocument and one undo
 // stack, and routes the user's actions to them. It computes nothing itself.
 //
 // Every user action is also a public method (menus and toolbar call them; the GUI tests drive
@@ -31,6 +32,7 @@ class ModelPanel;
 class PlaybackBar;
 class PutterView;
 class RunController;
+class SessionEditor;
 class SessionFiles;
 class SessionPanel;
 class SessionPlots;
@@ -128,6 +130,7 @@ class MainWindow : public QMainWindow {
 
  private:
   void createPanels();
+  void createCentre();  ///< the 3D view over its playback bar
   void createActions();
   void createMenusAndToolbar();
   /// The File menu's groups; addSessionActions returns the Open action (for the toolbar).
@@ -141,6 +144,7 @@ class MainWindow : public QMainWindow {
   void connectDocument();
   void connectPanels();
   void connectControllers();
+  void connectEditor();
   void onSessionReplaced();
   void restoreLayout();
   void saveLayout();
@@ -152,15 +156,12 @@ class MainWindow : public QMainWindow {
   void updateTitle();
   void updateActions();
   void log(const QString& text);
-  /// Replaces the model by the current one with `corrections` applied (undoable), `origin`
-  /// naming where they come from in the edit's name and the log.
-  bool replaceModelWithMountCorrections(const std::vector<estimation::MountCorrection>& corrections,
-                                        const QString& origin);
   void showError(const QString& title, const QString& text);
 
   SessionDocument* document_ = nullptr;
   QUndoStack* undoStack_ = nullptr;
   SessionFiles* sessionFiles_ = nullptr;
+  SessionEditor* sessionEditor_ = nullptr;  ///< imports, phase boundaries, mount corrections
   StatusProgress* statusProgress_ = nullptr;
   RunController* runController_ = nullptr;
   ExportController* exportController_ = nullptr;

@@ -28,6 +28,7 @@
 #include <utility>
 
 #include "core/model/calibration.h"
+#include "ui/session/snapshot_command.h"
 
 namespace puttkin::ui {
 namespace {
@@ -87,27 +88,6 @@ std::optional<double> parseNumber(const QString& text) {
 
 constexpr int kDhDecimals = 3;        // 1 um and 0.001 deg: below what a calibration resolves
 constexpr int kResidualDecimals = 2;  // 0.01 mm: well below the markers' noise
-
-/// One undo step of the model: the whole model before and after (a few kB), applied by the
-/// panel through `apply`, which does nothing once the panel is gone.
-class ModelCommand : public QUndoCommand {
- public:
-  using Apply = std::function<void(const model::PutterModel&)>;
-  ModelCommand(const QString& text, model::PutterModel before, model::PutterModel after,
-               Apply apply)
-      : QUndoCommand(text),
-        before_(std::move(before)),
-        after_(std::move(after)),
-        apply_(std::move(apply)) {}
-
-  void undo() override { apply_(before_); }
-  void redo() override { apply_(after_); }
-
- private:
-  model::PutterModel before_;
-  model::PutterModel after_;
-  Apply apply_;
-};
 
 /// The item at (row, column), created when missing; updating items in place (rather than
 /// replacing them) keeps the one being edited alive while its change is handled.
@@ -342,7 +322,8 @@ void ModelPanel::pushModelCommand(const QString& text, const model::PutterModel&
   auto apply = [panel](const model::PutterModel& model) {
     if (!panel.isNull()) panel->applyModel(model);
   };
-  undoStack_->push(new ModelCommand(text, model_, after, std::move(apply)));  // runs redo()
+  // A few kB a step; runs redo() when pushed.
+  undoStack_->push(new SnapshotCommand<model::PutterModel>(text, model_, after, std::move(apply)));
 }
 
 void ModelPanel::refreshRowTable() {

@@ -43,6 +43,11 @@ bool RunController::start(std::vector<std::size_t> trials, const QStringList& pi
     return false;
   }
   job.trials = std::move(trials);
+  startGenerations_.assign(document_->trialCount(), 0);
+  for (const std::size_t trial : job.trials) {
+    if (trial < startGenerations_.size())
+      startGenerations_[trial] = document_->inputsGeneration(trial);
+  }
   total_ = job.trials.size();
   done_ = 0;
   progress_->begin(static_cast<int>(total_), tr("Starting…"));
@@ -86,7 +91,9 @@ void RunController::takeResult(int trial, SharedTrialAnalysis result) {
                               : QStringLiteral(": ") + QString::fromStdString(pipeline.message)));
   }
   for (const std::string& note : result->notes) emit message(QString::fromStdString(note));
-  document_->setTrialResult(static_cast<std::size_t>(trial), std::move(result));
+  const auto index = static_cast<std::size_t>(trial);
+  document_->setTrialResult(index, std::move(result),
+                            index < startGenerations_.size() ? startGenerations_[index] : 0);
 }
 
 void RunController::takeFailure(int trial, const QString& reason) {

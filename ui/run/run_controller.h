@@ -1,15 +1,16 @@
 #pragma once
 // The workstation's runs: the checked pipelines on some trials of the open session, in the
 // AnalysisRunner's worker, with the session, model and settings copied when the run starts.
-// It takes each trial's result (or failure) into the SessionDocument, which marks it fresh,
-// shows the run's progress in the status bar and says what happened in log lines. GUI thread
-// only.
+// It takes each trial's result (or failure) into the SessionDocument, which marks it fresh
+// unless the trial's inputs were edited (or an edit undone) since the run started, shows the run's
+// progress in the status bar and says what happened in log lines. GUI thread only.
 
 #include <QObject>
 #include <QString>
 #include <QStringList>
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "ui/run/analysis_runner.h"
@@ -56,6 +57,8 @@ class RunController : public QObject {
   AnalysisRunner* runner_;
   std::size_t total_ = 0;  ///< trials in the run
   std::size_t done_ = 0;   ///< of them finished or failed
+  /// Per trial index, its inputs generation when the run started (what its result is of).
+  std::vector<std::uint64_t> startGenerations_;
 };
 
 }  // namespace puttkin::ui

@@ -11,37 +11,9 @@
 #include "core/io/putter_model_json.h"
 #include "core/session/session_analysis.h"
 #include "core/session/trial_files.h"
+#include "ui/session/snapshot_command.h"
 
 namespace puttkin::ui {
-namespace {
-
-/// An edit of the session: the first redo (when pushed) applies it and keeps the states before
-/// and after; undo restores the one before, a later redo the one after.
-class SessionEditCommand : public QUndoCommand {
- public:
-  SessionEditCommand(SessionDocument* document, const QString& text, std::function<void()> apply)
-      : QUndoCommand(text), document_(document), apply_(std::move(apply)) {}
-  void undo() override { document_->restore(before_); }
-  void redo() override {
-    if (!apply_) {
-      document_->restore(after_);
-      return;
-    }
-    before_ = document_->snapshot();
-    apply_();
-    apply_ = nullptr;
-    after_ = document_->snapshot();
-  }
-
- private:
-  SessionDocument* document_;
-  std::function<void()> apply_;  ///< null once applied
-  SessionSnapshot before_;
-  SessionSnapshot after_;
-};
-
-}  // namespace
-
 SessionDocument::SessionDocument(QObject* parent) : QObject(parent) {}
 
 void SessionDocument::open(const QString& path) {
@@ -60,6 +32,7 @@ void SessionDocument::open(const QString& path) {
   for (const std::string& note : prepared.notes) modelNotes_ << QString::fromStdString(note);
   settings_ = settings;
   trials_.assign(session_.trials.size(), TrialState{});
+  renewAllGenerations();
   modified_ = false;
   emit sessionReplaced();
   emit modifiedChanged(false);
@@ -143,7 +116,16 @@ void SessionDocument::checkTrialPhases(std::size_t trial,
       input.imus[0]);
 }
 
+void SessionDocument::renewAllGenerations() {
+  for (TrialState& state : trials_) state.inputsGeneration = ++lastGeneration_;
+}
+
+std::uint64_t SessionDocument::inputsGeneration(std::size_t trial) const {
+  return trial < trials_.size() ? trials_[trial].inputsGeneration : 0;
+}
+
 void SessionDocument::markAllStale() {
+  renewAllGenerations();
   for (std::size_t t = 0; t < trials_.size(); ++t) {
     if (trials_[t].stale) continue;
     trials_[t].stale = true;
@@ -166,10 +148,11 @@ void SessionDocument::setModel(const model::PutterModel& model) {
 }
 
 void SessionDocument::setTrialResult(std::size_t trial,
-                                     std::shared_ptr<const analysis::TrialAnalysis> result) {
+                                     std::shared_ptr<const analysis::TrialAnalysis> result,
+                                     std::uint64_t inputsGeneration) {
   if (trial >= trials_.size()) return;
   trials_[trial].analysis = std::move(result);
-  trials_[trial].stale = false;
+  trials_[trial].stale = trials_[trial].inputsGeneration != inputsGeneration;
   trials_[trial].error.clear();
   emit trialChanged(static_cast<int>(trial));
 }
@@ -178,6 +161,7 @@ void SessionDocument::setTrialPhases(std::size_t trial, const estimation::PhaseO
   if (trial >= trials_.size()) return;
   session_.trials[trial].phases = phases;
   trials_[trial].stale = true;
+  trials_[trial].inputsGeneration = ++lastGeneration_;
   setModified(true);
   emit trialChanged(static_cast<int>(trial));
 }
@@ -190,13 +174,19 @@ void SessionDocument::setTrialError(std::size_t trial, const QString& error) {
 
 std::unique_ptr<QUndoCommand> SessionDocument::trialPhasesEdit(
     std::size_t trial, const estimation::PhaseOverride& phases, const QString& text) {
-  return std::make_unique<SessionEditCommand>(
-      this, text, [this, trial, phases] { setTrialPhases(trial, phases); });
+  return editCommand(text, [this, trial, phases] { setTrialPhases(trial, phases); });
+}
+
+std::unique_ptr<QUndoCommand> SessionDocument::editCommand(const QString& text,
+                                                           std::function<void()> edit) {
+  return std::make_unique<SnapshotCommand<SessionSnapshot>>(
+      text, [this] { return snapshot(); }, std::move(edit),
+      [this](const SessionSnapshot& state) { restore(state); });
 }
 
 std::unique_ptr<QUndoCommand> SessionDocument::snapshotEdit(
     const QString& text, std::function<void(SessionSnapshot&)> change) {
-  return std::make_unique<SessionEditCommand>(this, text, [this, change = std::move(change)] {
+  return editCommand(text, [this, change = std::move(change)] {
     SessionSnapshot after = snapshot();
     change(after);
     restore(after);
@@ -244,6 +234,7 @@ SessionSnapshot SessionDocument::snapshot() const {
 void SessionDocument::restore(const SessionSnapshot& snapshot) {
   session_ = snapshot.session;
   trials_ = snapshot.trials;
+  renewAllGenerations();  // the restored inputs are not those a running job copied
   setModified(true);
   emit structureChanged();
 }

@@ -11,6 +11,7 @@
 #include <QStringList>
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -31,6 +32,9 @@ struct TrialState {
   std::shared_ptr<const analysis::TrialAnalysis> analysis;  ///< null until run
   bool stale = true;  ///< no result, or one computed with other settings or model
   QString error;      ///< why the last run of this trial failed; empty after a success
+  /// Changes whenever the trial's inputs (its files, phases, the settings, the model) may have
+  /// changed: a run captures it at its start (SessionDocument::inputsGeneration).
+  std::uint64_t inputsGeneration = 0;
 };
 
 /// What an undoable session edit restores: the session file's content and the trials' state.
@@ -87,7 +91,13 @@ class SessionDocument : public QObject {
 
   void setSettings(const analysis::AnalysisSettings& settings);  ///< every trial becomes stale
   void setModel(const model::PutterModel& model);                ///< every trial becomes stale
-  void setTrialResult(std::size_t trial, std::shared_ptr<const analysis::TrialAnalysis> result);
+  /// What setTrialResult compares: trial `trial`'s inputs generation now (0 out of range).
+  std::uint64_t inputsGeneration(std::size_t trial) const;
+  /// The result of a run that started when the trial's inputs generation was
+  /// `inputsGeneration`: fresh when they are unchanged since, else stale (the settings or the
+  /// model were edited, or an edit undone, while the run went).
+  void setTrialResult(std::size_t trial, std::shared_ptr<const analysis::TrialAnalysis> result,
+                      std::uint64_t inputsGeneration);
   void setTrialError(std::size_t trial, const QString& error);
   /// The trial's phase boundaries set by hand (the session file's "phases"); its results
   /// become stale.
@@ -129,6 +139,11 @@ class SessionDocument : public QObject {
 
  private:
   void markAllStale();
+  /// Every trial's inputs generation to a new value: results of runs going now come stale.
+  void renewAllGenerations();
+  /// A command whose first redo runs `edit`; undo and later redos restore the states from
+  /// before and after it.
+  std::unique_ptr<QUndoCommand> editCommand(const QString& text, std::function<void()> edit);
   /// An edit that applies `change` to the current state (a restore).
   std::unique_ptr<QUndoCommand> snapshotEdit(const QString& text,
                                              std::function<void(SessionSnapshot&)> change);
@@ -140,6 +155,7 @@ class SessionDocument : public QObject {
   analysis::AnalysisSettings settings_;
   std::vector<TrialState> trials_;
   bool modified_ = false;
+  std::uint64_t lastGeneration_ = 0;  ///< the last inputs generation handed out
 };
 
 }  // namespace puttkin::ui

@@ -36,6 +36,7 @@
 
 #include "core/io/atomic_file.h"
 #include "core/io/read_error.h"
+#include "ui/session/snapshot_command.h"
 #include "ui/settings/settings_fields.h"
 
 namespace puttkin::ui {
@@ -291,42 +292,32 @@ Section createSection(const QString& title, QWidget* parent) {
 
 /// One change of the panel's settings: the whole settings before and after, so that undo
 /// and redo need nothing else. Holds the panel weakly: once the panel is gone (the stack
-/// outlives it), the command does nothing.
-class SettingsChangeCommand : public QUndoCommand {
+/// outlives it), the command does nothing. Consecutive edits of one field merge.
+class SettingsChangeCommand : public SnapshotCommand<analysis::AnalysisSettings> {
  public:
   SettingsChangeCommand(SettingsPanel* panel, analysis::AnalysisSettings before,
                         analysis::AnalysisSettings after, const QString& text, int mergeId)
-      : QUndoCommand(text),
-        panel_(panel),
-        before_(std::move(before)),
-        after_(std::move(after)),
-        mergeId_(mergeId) {}
-
-  void undo() override { apply(before_); }
-  void redo() override { apply(after_); }
-  int id() const override { return mergeId_; }
+      : SnapshotCommand(text, std::move(before), std::move(after), applierOf(panel), mergeId),
+        panel_(panel) {}
 
   bool mergeWith(const QUndoCommand* other) override {
     // The id alone could be another feature's on a shared stack: check the type too.
     const auto* change = dynamic_cast<const SettingsChangeCommand*>(other);
-    if (change == nullptr || change->mergeId_ != mergeId_ || change->panel_ != panel_) {
-      return false;
-    }
-    after_ = change->after_;
+    if (change == nullptr || change->id() != id() || change->panel_ != panel_) return false;
+    setAfter(change->after());
     setText(change->text());
-    setObsolete(sameSettings(before_, after_));  // edited back: the step vanishes
+    setObsolete(sameSettings(before(), after()));  // edited back: the step vanishes
     return true;
   }
 
  private:
-  void apply(const analysis::AnalysisSettings& settings) {
-    if (panel_ != nullptr) panel_->applySettings(settings);
+  static Apply applierOf(SettingsPanel* panel) {
+    return [panel = QPointer<SettingsPanel>(panel)](const analysis::AnalysisSettings& settings) {
+      if (panel != nullptr) panel->applySettings(settings);
+    };
   }
 
   QPointer<SettingsPanel> panel_;
-  analysis::AnalysisSettings before_;
-  analysis::AnalysisSettings after_;
-  int mergeId_ = kNoMerge;
 };
 
 SettingsPanel::SettingsPanel(QUndoStack* undoStack, QWidget* parent)
