@@ -206,7 +206,12 @@ class ControllerTest : public QObject {
     QVERIFY(runs.start(all, {QStringLiteral("standard"), QStringLiteral("proposed")}));
     QVERIFY(finished.wait(120000));
     const QString exported = folder.filePath(QStringLiteral("exported"));
+    QSignalSpy written(&exports, &ExportController::resultsFinished);
     QVERIFY2(exports.exportResults(exported),
+             qPrintable(problems.isEmpty() ? QString() : problems.last().at(1).toString()));
+    QVERIFY(!exports.exportResults(exported));  // one results export at a time
+    QVERIFY(written.wait(60000));
+    QVERIFY2(written.first().first().toString().isEmpty(),
              qPrintable(problems.isEmpty() ? QString() : problems.last().at(1).toString()));
 
     const QString batch = folder.filePath(QStringLiteral("batch"));

@@ -550,7 +550,10 @@ class MainWindowTest : public QObject {
     window.runSelectedTrial();
     QVERIFY(finished.wait(60000));
     QTemporaryDir folder;
+    QSignalSpy exported(&window, &MainWindow::resultsExported);
     QVERIFY2(window.exportResults(folder.path()), qPrintable(window.lastMessage()));
+    QVERIFY(exported.wait(60000));
+    QVERIFY2(exported.first().first().toString().isEmpty(), qPrintable(window.lastMessage()));
     for (const char* file : {"table.csv", "runtimes.csv", "trial_02/summary.json",
                              "trial_02/standard/shaft.csv", "trial_02/standard/head.csv"}) {
       QVERIFY2(QFileInfo::exists(folder.filePath(QString::fromLatin1(file))), file);

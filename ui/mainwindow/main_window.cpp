@@ -399,6 +399,11 @@ void MainWindow::connectControllers() {
   });
   connect(exportController_, &ExportController::message, this, &MainWindow::log);
   connect(exportController_, &ExportController::problem, this, &MainWindow::showError);
+  connect(exportController_, &ExportController::resultsFinished, this,
+          [this](const QString& error) {
+            updateActions();
+            emit resultsExported(error);
+          });
   connect(exportController_, &ExportController::reportFinished, this,
           [this](int pages, const QString& error) {
             updateActions();
@@ -545,7 +550,9 @@ bool MainWindow::exportReport(const QString& pdfPath) {
 }
 
 bool MainWindow::exportResults(const QString& folder) {
-  return exportController_->exportResults(folder);
+  if (!exportController_->exportResults(folder)) return false;
+  updateActions();
+  return true;
 }
 
 bool MainWindow::export3dView(const QString& pngPath) {
@@ -612,6 +619,7 @@ void MainWindow::updateActions() {
   runTrialAction_->setEnabled(!running && sessionPanel_->currentTrial() >= 0);
   runAllAction_->setEnabled(!running && haveTrials);
   cancelAction_->setEnabled(running || isExportingReport());
+  exportAction_->setEnabled(!exportController_->isExportingResults());
   exportReportAction_->setEnabled(!isExportingReport());
 }
 

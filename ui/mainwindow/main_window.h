@@ -69,8 +69,10 @@ class MainWindow : public QMainWindow {
   void cancelRun();
   bool isRunning() const;
 
-  /// Per-trial folders (summary.json, trajectory CSVs) and table.csv / runtimes.csv of every
-  /// analysed trial, as `puttkin-cli batch` writes them.
+  /// Starts writing per-trial folders (summary.json, trajectory CSVs) and table.csv /
+  /// runtimes.csv of every analysed trial, as `puttkin-cli batch` writes them, in a worker
+  /// with progress in the status bar; resultsExported follows. False (message shown) when no
+  /// trial has results, or when an export of results already runs.
   bool exportResults(const QString& folder);
   /// Writes the PDF report (docs/REPORT.md) of every analysed trial to `pdfPath` in a worker,
   /// with progress in the status bar and Cancel; reportFinished follows. False (message
@@ -120,6 +122,8 @@ class MainWindow : public QMainWindow {
 
  signals:
   void runFinished(bool cancelled);
+  /// The results export ended: `error` empty when written, else why not (also shown).
+  void resultsExported(const QString& error);
   /// pages > 0: written; 0 with `error` empty: cancelled; else why it failed.
   void reportFinished(int pages, const QString& error);
 

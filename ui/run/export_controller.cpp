@@ -1,10 +1,17 @@
 #include "ui/run/export_controller.h"
 
+#include <QMetaObject>
+#include <QPointer>
+#include <QtConcurrent/QtConcurrentRun>
+
 #include <exception>
 #include <filesystem>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "core/session/analysis_writer.h"
+#include "ui/run/background_thread.h"
 #include "ui/run/report_exporter.h"
 #include "ui/run/status_progress.h"
 #include "ui/session/session_document.h"
@@ -16,34 +23,69 @@ ExportController::ExportController(const SessionDocument* document, StatusProgre
     : QObject(parent),
       document_(document),
       progress_(progress),
-      reportExporter_(new ReportExporter(this)) {
+      reportExporter_(new ReportExporter(this)),
+      resultsPool_(makeBackgroundPool()) {
   // Only the bar moves while the report is written: a new label text relays the status bar
   // out, and with it the docked charts (about 30 ms a time).
   connect(reportExporter_, &ReportExporter::progress, progress_, &StatusProgress::setProgress);
   connect(reportExporter_, &ReportExporter::finished, this, &ExportController::finishReport);
 }
 
+ExportController::~ExportController() {
+  resultsFuture_.waitForFinished();
+}
+
 bool ExportController::exportResults(const QString& folder) {
-  std::vector<const analysis::TrialAnalysis*> analysed;
+  if (exportingResults_) return false;
+  std::vector<std::shared_ptr<const analysis::TrialAnalysis>> analysed;
   for (const TrialState& state : document_->trials()) {
-    if (state.analysis) analysed.push_back(state.analysis.get());
+    if (state.analysis) analysed.push_back(state.analysis);
   }
   if (analysed.empty()) {
     emit problem(tr("Export results"), tr("No trial has results yet: run the pipelines first."));
     return false;
   }
-  try {
-    io::writeSessionOutputs(folder.toStdString(), analysed, document_->settings().metrics);
-  } catch (const std::exception& error) {
-    emit problem(tr("Export results"), QString::fromLocal8Bit(error.what()));
-    return false;
-  }
-  emit message(tr("Exported %1 trial(s) to %2 (table.csv, runtimes.csv, metrics.csv, "
-                  "consistency.csv, per-trial folders)")
-                   .arg(analysed.size())
-                   .arg(folder));
-  progress_->notify(tr("Exported to %1").arg(folder), 5000);
+  exportingResults_ = true;
+  const auto trials = static_cast<int>(analysed.size());
+  progress_->begin(1, tr("Exporting %1 trial(s)…").arg(trials));
+  const QPointer<ExportController> self(this);
+  // The stroke metrics are computed with the files: off the GUI thread, as the report's are.
+  resultsFuture_ = QtConcurrent::run(
+      resultsPool_.get(), [analysed = std::move(analysed), metrics = document_->settings().metrics,
+                           folder, trials, self] {
+        yieldToTheGuiThread();
+        QString error;
+        try {
+          std::vector<const analysis::TrialAnalysis*> views;
+          for (const auto& trial : analysed) views.push_back(trial.get());
+          io::writeSessionOutputs(folder.toStdString(), views, metrics);
+        } catch (const std::exception& failure) {
+          error = QString::fromLocal8Bit(failure.what());
+        }
+        QMetaObject::invokeMethod(
+            self.data(),
+            [self, folder, trials, error] {
+              if (self) self->finishResults(folder, trials, error);
+            },
+            Qt::QueuedConnection);
+      });
   return true;
+}
+
+void ExportController::finishResults(const QString& folder, int trials, const QString& error) {
+  exportingResults_ = false;
+  if (!error.isEmpty()) {
+    progress_->end(tr("Export failed"));
+    emit problem(tr("Export results"), error);
+  } else {
+    progress_->end(tr("Exported"));
+    emit message(tr("Exported %1 trial(s) to %2 (table.csv, runtimes.csv, metrics.csv, "
+                    "consistency.csv, per-trial folders)")
+                     .arg(trials)
+                     .arg(folder));
+    progress_->notify(tr("Exported to %1").arg(folder), 5000);
+  }
+  emit resultsFinished(error);
 }
 
 bool ExportController::isExportingReport() const {
