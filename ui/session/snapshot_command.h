@@ -18,12 +18,12 @@ class SnapshotCommand : public QUndoCommand {
   /// may outlive it.
   using Apply = std::function<void(const T&)>;
 
-  /// A step from `before` to `after`; pushing it applies `after`. `mergeId` is id() (-1: the
-  /// step never merges).
-  SnapshotCommand(const QString& text, T before, T after, Apply apply, int mergeId = -1)
+  /// A step from `beforeValue` to `afterValue`; pushing it applies `after`. `mergeId` is id() (-1:
+  /// the step never merges).
+  SnapshotCommand(const QString& text, T beforeValue, T afterValue, Apply apply, int mergeId = -1)
       : QUndoCommand(text),
-        before_(std::move(before)),
-        after_(std::move(after)),
+        before_(std::move(beforeValue)),
+        after_(std::move(afterValue)),
         apply_(std::move(apply)),
         mergeId_(mergeId) {}
 
@@ -52,8 +52,8 @@ class SnapshotCommand : public QUndoCommand {
  protected:
   const T& before() const { return before_; }
   const T& after() const { return after_; }
-  /// A merged step ends where `after` says.
-  void setAfter(T after) { after_ = std::move(after); }
+  /// A merged step ends at `value`.
+  void setAfter(T value) { after_ = std::move(value); }
 
  private:
   T before_;
