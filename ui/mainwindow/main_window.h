@@ -1,7 +1,8 @@
 #pragma once
 // The workstation's main window: assembles the panels (session, 3D view with playback,
 // settings, putter model, plots, log) and the controllers (RunController: the pipelines in a
-// worker; ExportController: results and report) around one SessionDocument and one undo
+// worker; ExportController: results and report; SessionEditor: imports, phase boundaries,
+// mount corrections) around one SessionDocument and one undo
 // stack, and routes the user's actions to them. It computes nothing itself.
 //
 // Every user action is also a public method (menus and toolbar call them; the GUI tests drive
@@ -31,6 +32,7 @@ class ModelPanel;
 class PlaybackBar;
 class PutterView;
 class RunController;
+class SessionEditor;
 class SessionFiles;
 class SessionPanel;
 class SessionPlots;
@@ -67,8 +69,10 @@ class MainWindow : public QMainWindow {
   void cancelRun();
   bool isRunning() const;
 
-  /// Per-trial folders (summary.json, trajectory CSVs) and table.csv / runtimes.csv of every
-  /// analysed trial, as `puttkin-cli batch` writes them.
+  /// Starts writing per-trial folders (summary.json, trajectory CSVs) and table.csv /
+  /// runtimes.csv of every analysed trial, as `puttkin-cli batch` writes them, in a worker
+  /// with progress in the status bar; resultsExported follows. False (message shown) when no
+  /// trial has results, or when an export of results already runs.
   bool exportResults(const QString& folder);
   /// Writes the PDF report (docs/REPORT.md) of every analysed trial to `pdfPath` in a worker,
   /// with progress in the status bar and Cancel; reportFinished follows. False (message
@@ -118,6 +122,8 @@ class MainWindow : public QMainWindow {
 
  signals:
   void runFinished(bool cancelled);
+  /// The results export ended: `error` empty when written, else why not (also shown).
+  void resultsExported(const QString& error);
   /// pages > 0: written; 0 with `error` empty: cancelled; else why it failed.
   void reportFinished(int pages, const QString& error);
 
@@ -128,6 +134,7 @@ class MainWindow : public QMainWindow {
 
  private:
   void createPanels();
+  void createCentre();  ///< the 3D view over its playback bar
   void createActions();
   void createMenusAndToolbar();
   /// The File menu's groups; addSessionActions returns the Open action (for the toolbar).
@@ -141,6 +148,7 @@ class MainWindow : public QMainWindow {
   void connectDocument();
   void connectPanels();
   void connectControllers();
+  void connectEditor();
   void onSessionReplaced();
   void restoreLayout();
   void saveLayout();
@@ -152,15 +160,12 @@ class MainWindow : public QMainWindow {
   void updateTitle();
   void updateActions();
   void log(const QString& text);
-  /// Replaces the model by the current one with `corrections` applied (undoable), `origin`
-  /// naming where they come from in the edit's name and the log.
-  bool replaceModelWithMountCorrections(const std::vector<estimation::MountCorrection>& corrections,
-                                        const QString& origin);
   void showError(const QString& title, const QString& text);
 
   SessionDocument* document_ = nullptr;
   QUndoStack* undoStack_ = nullptr;
   SessionFiles* sessionFiles_ = nullptr;
+  SessionEditor* sessionEditor_ = nullptr;  ///< imports, phase boundaries, mount corrections
   StatusProgress* statusProgress_ = nullptr;
   RunController* runController_ = nullptr;
   ExportController* exportController_ = nullptr;
