@@ -101,8 +101,6 @@ puttkin_core_layer(io DEPENDS model data common SOURCES
   imu_timebase.cpp
   imu_timebase.h
   imu_writers.h
-  json_document.cpp
-  json_document.h
   marker_readers.h
   marker_writers.h
   numeric_table_reader.cpp
@@ -120,9 +118,18 @@ puttkin_core_layer(io DEPENDS model data common SOURCES
   xsens_mt_manager_reader.cpp
   xsens_mt_manager_writer.cpp
 )
-# PUBLIC for json_document.h, the strict JSON reader that the document readers above io
-# include in their sources (no public header of a document names nlohmann).
-target_link_libraries(puttkin_io PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(puttkin_io PRIVATE nlohmann_json::nlohmann_json)
+
+# The strict JSON reader of the documents (core/io_internal/json_document.h): its interface is
+# nlohmann's JSON type, which the readers navigate, so it is on no public include path. It is
+# compiled into io (the putter model file) and seen, through a private include root of its
+# own, by io and session (the settings and session files) only, which link nlohmann PRIVATE.
+set(PUTTKIN_JSON_DOCUMENT_ROOT ${PUTTKIN_CORE_INCLUDE_ROOT}/io-internal)
+file(MAKE_DIRECTORY ${PUTTKIN_JSON_DOCUMENT_ROOT}/core)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/io_internal
+     ${PUTTKIN_JSON_DOCUMENT_ROOT}/core/io_internal SYMBOLIC)
+target_sources(puttkin_io PRIVATE io_internal/json_document.cpp io_internal/json_document.h)
+target_include_directories(puttkin_io PRIVATE ${PUTTKIN_JSON_DOCUMENT_ROOT})
 
 # Filters, pipelines, optimisers: IMU data and the model only, never io, markers or truth.
 puttkin_core_layer(estimation DEPENDS model data common SOURCES
@@ -200,6 +207,7 @@ puttkin_core_layer(session DEPENDS analysis validation estimation io model data 
   trial_files.h
 )
 target_link_libraries(puttkin_session PRIVATE nlohmann_json::nlohmann_json)
+target_include_directories(puttkin_session PRIVATE ${PUTTKIN_JSON_DOCUMENT_ROOT})
 
 # The stroke simulator and the simulated session it writes.
 puttkin_core_layer(sim DEPENDS session io model data common SOURCES

@@ -58,7 +58,7 @@ target_compile_definitions(puttkin_core_tests PRIVATE
   PUTTKIN_EXTERNAL_DATA_DIR="${PUTTKIN_EXTERNAL_DATA_DIR}"
   PUTTKIN_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
 target_link_libraries(puttkin_core_tests PRIVATE puttkin_core Ceres::ceres HDF5::HDF5
-                      GTest::gtest GTest::gtest_main)
+                      nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 gtest_discover_tests(puttkin_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(layering)

@@ -70,6 +70,20 @@ struct RunControl {
     }
     return inner;
   }
+  /// This control for a stage named `stage`: every report through it carries that name,
+  /// whatever its sender set, so that the work inside need not know what it is called.
+  RunControl named(std::string stage) const {
+    RunControl inner;
+    inner.cancel = cancel;
+    if (progress) {
+      inner.progress = [whole = progress, stage = std::move(stage)](const RunProgress& value) {
+        RunProgress renamed = value;
+        renamed.stage = stage;
+        whole(renamed);
+      };
+    }
+    return inner;
+  }
 };
 
 }  // namespace puttkin

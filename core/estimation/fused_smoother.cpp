@@ -101,7 +101,7 @@ class ProgressCallback final : public ceres::IterationCallback {
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
     const double budgetUsed =
         std::min(1.0, static_cast<double>(summary.iteration) / maxIterations_);
-    control_.report({"fused", budgetUsed, summary.iteration, summary.cost, 0.0});
+    control_.report({{}, budgetUsed, summary.iteration, summary.cost, 0.0});
     return control_.cancelRequested() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
   }
 
@@ -356,14 +356,10 @@ void requireFinite(const EstimationInput& input) {
 
 PipelineResult runFusedSmoother(const EstimationInput& input, const PipelineSettings& settings,
                                 const PipelineResult& proposed, const RunControl& control) {
-  const auto finish = [](PipelineResult result) {
-    result.pipeline = "fused";
-    return result;
-  };
   if (proposed.status == PipelineStatus::Cancelled || proposed.status == PipelineStatus::Failed) {
     PipelineResult stopped = proposed;
     stopped.message = "the proposed start stopped: " + proposed.message;
-    return finish(std::move(stopped));
+    return stopped;
   }
   requireFinite(input);
 
@@ -404,7 +400,7 @@ PipelineResult runFusedSmoother(const EstimationInput& input, const PipelineSett
     kept.status = PipelineStatus::Failed;
     kept.message = "the smoother failed (" + summary.message + "); the proposed start kept";
     kept.evaluations = result.evaluations;
-    return finish(std::move(kept));
+    return kept;
   }
   result.message = (result.status == PipelineStatus::Cancelled ? "cancelled: " : "") +
                    summary.message + " (cost " + std::to_string(summary.initial_cost) + " -> " +
@@ -422,7 +418,7 @@ PipelineResult runFusedSmoother(const EstimationInput& input, const PipelineSett
   // J of pipeline.h on a rigid body: every sample's relative orientation is the corrected
   // mount, so J is the mean squared angle between it and the model's.
   result.objective_deg2 = angleSquared_deg2 / static_cast<double>(input.imus.size() - 1);
-  return finish(std::move(result));
+  return result;
 }
 
 std::vector<MountCorrection> pooledMountCorrections(

@@ -59,22 +59,22 @@ namespace puttkin::estimation {
 
 /// Runs the fused smoother (pipeline "fused") from `proposed`, the proposed pipeline's result
 /// on the same input and settings (pipelineRegistry() hands it over; runPipeline("fused", ...)
-/// runs it first). Progress: one report per Ceres iteration, stage "fused", fraction
-/// iteration / FusedSettings::maxIterations, RunProgress::evaluation the iteration, objective
-/// Ceres' cost. A cancel request stops it within one iteration (tens of milliseconds) with
-/// status Cancelled and the last iterate. result.evaluations is the smoother's iteration count,
-/// result.objective_deg2 the squared angle (deg^2) of the estimated relative mount from the
-/// model's (J of pipeline.h for a rigid body), result.mountCorrections one entry per sensor
-/// after the first. The trajectories are the putter's pose at the model's sensor frames (the
-/// model's mounts and lever arms), like every other pipeline's and like a marker reference
-/// built from the model; sensor s's own frame is its trajectory turned by its correction,
-/// R Exp(d), its origin moved by the lever-arm change. So a sensor taped off its model mount
-/// does not show up as an orientation error, and the stroke metrics read the putter, not the
-/// tape. Status: Ok on convergence, MaxEvaluations when FusedSettings::maxIterations ran out,
-/// Failed (with the proposed start kept) when Ceres fails; a cancelled or failed `proposed`
-/// comes back as it is, its message prefixed. Expects input and settings checked as
-/// runPipelines() does; throws std::invalid_argument for a non-finite recording or a swing
-/// sensor the model lacks.
+/// runs it first; the runner names the result and every progress report "fused"). Progress:
+/// one report per Ceres iteration, fraction iteration / FusedSettings::maxIterations,
+/// RunProgress::evaluation the iteration, objective Ceres' cost. A cancel request stops it within
+/// one iteration (tens of milliseconds) with status Cancelled and the last iterate.
+/// result.evaluations is the smoother's iteration count, result.objective_deg2 the squared angle
+/// (deg^2) of the estimated relative mount from the model's (J of pipeline.h for a rigid body),
+/// result.mountCorrections one entry per sensor after the first. The trajectories are the putter's
+/// pose at the model's sensor frames (the model's mounts and lever arms), like every other
+/// pipeline's and like a marker reference built from the model; sensor s's own frame is its
+/// trajectory turned by its correction, R Exp(d), its origin moved by the lever-arm change. So a
+/// sensor taped off its model mount does not show up as an orientation error, and the stroke
+/// metrics read the putter, not the tape. Status: Ok on convergence, MaxEvaluations when
+/// FusedSettings::maxIterations ran out, Failed (with the proposed start kept) when Ceres fails; a
+/// cancelled or failed `proposed` comes back as it is, its message prefixed. Expects input and
+/// settings checked as runPipelines() does; throws std::invalid_argument for a non-finite recording
+/// or a swing sensor the model lacks.
 PipelineResult runFusedSmoother(const EstimationInput& input, const PipelineSettings& settings,
                                 const PipelineResult& proposed, const RunControl& control = {});
 

@@ -133,7 +133,7 @@ struct Solved {
 /// Minimises the stroke problem over the `free` parameters from `start`.
 Solved solve(const EstimationInput& input, const PipelineSettings& settings,
              std::vector<SensorParameters<double>> start, FreeParameters free, bool constrained,
-             const RunControl& control, const std::string& stage) {
+             const RunControl& control) {
   const StrokeProblem problem(input, settings, std::move(start), free, constrained);
   SmoothProblem smooth;
   smooth.start = problem.startPoint();
@@ -154,7 +154,7 @@ Solved solve(const EstimationInput& input, const PipelineSettings& settings,
     jacobian = evaluation.jacobian;  // same size every time: a copy, no allocation
   };
   Solved solved;
-  solved.result = minimiseSqp(smooth, settings.optimiser, control, stage);
+  solved.result = minimiseSqp(smooth, settings.optimiser, control);
   solved.parameters = problem.unpack(solved.result.x);
   if (constrained) solved.constraints = problem.report(solved.result.x);
   return solved;
@@ -217,7 +217,7 @@ Solved solveProposed(const EstimationInput& input, const PipelineSettings& setti
     const RunControl startControl =
         control.part(share * static_cast<double>(i), share * static_cast<double>(i + 1));
     Solved solved = solve(input, settings, std::move(starts[i]), FreeParameters{true, true, true},
-                          true, startControl, "proposed");
+                          true, startControl);
     evaluations += solved.result.evaluations;
     const SqpStatus status = solved.result.status;
     const double merit = proposedMerit(input, settings, solved.parameters);
@@ -283,7 +283,7 @@ PipelineResult runPartial(const EstimationInput& input, const PipelineSettings& 
                           const UpstreamResults& /*upstream*/, const RunControl& control) {
   return resultOf(input, settings,
                   solve(input, settings, standardParameters(input, settings, &settings.bounds),
-                        FreeParameters{true, true, false}, false, control, "partial"));
+                        FreeParameters{true, true, false}, false, control));
 }
 
 /// From the orientation fit (partial), adds the accelerometer biases and the constraints: the
@@ -386,7 +386,8 @@ class PipelineRun {
     for (std::size_t u : steps_[index].upstream) upstream.push_back(&compute(u));
     Step& step = steps_[index];
     const std::string& name = step.definition->name;
-    const RunControl control = control_.part(step.begin, step.end);
+    // Every report of the pipeline carries its name, whatever runs inside it.
+    const RunControl control = control_.part(step.begin, step.end).named(name);
     // No report after a cancel request: the caller may be tearing down what it reports to.
     if (!control.cancelRequested()) control.report({name, 0.0});
     const auto started = std::chrono::steady_clock::now();

@@ -9,6 +9,7 @@
 #include "core/common/settings_schema.h"
 #include "core/estimation/madgwick.h"
 #include "core/estimation/phase_segmentation.h"
+#include "core/estimation/sqp_optimiser.h"
 
 namespace puttkin::estimation {
 
@@ -60,17 +61,6 @@ struct ObjectiveSettings {
   double relativeOrientationSigma_deg = 0.1;
   double gyroBiasPriorSigma_rad_s = 0.001;
   double accBiasPriorSigma_m_s2 = 0.05;
-};
-
-/// Stopping rules of the SQP (NLopt LD_SLSQP) and of the unconstrained fit, and its elastic
-/// mode.
-struct OptimiserSettings {
-  int maxEvaluations = 150;
-  double parameterTolerance = 1e-3;
-  double relativeObjectiveTolerance = 1e-5;
-  double feasibilityTolerance = 1e-3;
-  double violationPenalty = 1.0;
-  double constraintBlock_s = 0.1;
 };
 
 /// The fused smoother (fused_smoother.h, docs/FUSED_SMOOTHER.md); it also reads

@@ -19,7 +19,6 @@ struct SolveState {
   const SmoothProblem* problem = nullptr;
   const OptimiserSettings* settings = nullptr;
   const RunControl* control = nullptr;
-  std::string stage;
   nlopt_opt optimiser = nullptr;
   Eigen::Index parameterCount = 0;
   std::vector<std::size_t> groupOf;  ///< per constraint
@@ -81,7 +80,7 @@ struct SolveState {
         settings->maxEvaluations > 0
             ? std::min(1.0, static_cast<double>(evaluations) / settings->maxEvaluations)
             : 1.0;
-    control->report({stage, budgetUsed, evaluations, f, violation});
+    control->report({{}, budgetUsed, evaluations, f, violation});
     if (control->cancelRequested()) nlopt_force_stop(optimiser);
   }
 };
@@ -141,7 +140,7 @@ struct OptimiserDeleter {
 }  // namespace
 
 SqpResult minimiseSqp(const SmoothProblem& problem, const OptimiserSettings& settings,
-                      const RunControl& control, const std::string& stage) {
+                      const RunControl& control) {
   const Eigen::Index n = problem.start.size();
   if (n == 0 || problem.lower.size() != n || problem.upper.size() != n ||
       problem.typicalScale.size() != n || !(problem.typicalScale.array() > 0.0).all() ||
@@ -154,7 +153,6 @@ SqpResult minimiseSqp(const SmoothProblem& problem, const OptimiserSettings& set
   state.problem = &problem;
   state.settings = &settings;
   state.control = &control;
-  state.stage = stage;
   state.parameterCount = n;
   const auto m = static_cast<std::size_t>(problem.constraintCount);
   if (problem.constraintGroups.empty()) {

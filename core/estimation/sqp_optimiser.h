@@ -22,9 +22,20 @@
 #include <vector>
 
 #include "core/common/run_control.h"
-#include "core/estimation/pipeline_settings.h"
 
 namespace puttkin::estimation {
+
+/// Stopping rules of the SQP (NLopt LD_SLSQP) and of the unconstrained fit, and its elastic
+/// mode. The optimiser owns them; the settings file's keys, units, ranges and meanings are
+/// their descriptors in pipeline_settings.cpp (docs/SETTINGS.md, `estimation.optimiser`).
+struct OptimiserSettings {
+  int maxEvaluations = 150;
+  double parameterTolerance = 1e-3;
+  double relativeObjectiveTolerance = 1e-5;
+  double feasibilityTolerance = 1e-3;
+  double violationPenalty = 1.0;
+  double constraintBlock_s = 0.1;
+};
 
 /// What the optimiser minimises: f(x) subject to c(x) <= 0 and lower <= x <= upper.
 struct SmoothProblem {
@@ -62,12 +73,13 @@ struct SqpResult {
 };
 
 /// Minimises `problem`. The start is clipped into the bounds. A constraint counts as met when
-/// c <= settings.feasibilityTolerance. Progress: one report per evaluation, carrying `stage`,
-/// the fraction evaluations / settings.maxEvaluations of the budget. Exceptions thrown by
+/// c <= settings.feasibilityTolerance. Progress: one report per evaluation, with the fraction
+/// evaluations / settings.maxEvaluations of the budget and no stage (the caller names it,
+/// RunControl::named). Exceptions thrown by
 /// problem.evaluate stop the solve and come back as status Failed with their message (the
 /// best point so far kept). Throws std::invalid_argument when sizes disagree or a bound pair
 /// is inverted.
 SqpResult minimiseSqp(const SmoothProblem& problem, const OptimiserSettings& settings,
-                      const RunControl& control, const std::string& stage);
+                      const RunControl& control);
 
 }  // namespace puttkin::estimation

@@ -5,11 +5,12 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/common/settings_schema.h"
 #include "core/common/units.h"
 #include "core/io/atomic_file.h"
-#include "core/io/json_document.h"
 #include "core/io/read_error.h"
 #include "core/io/text.h"
+#include "core/io_internal/json_document.h"
 
 namespace puttkin::model {
 namespace {
@@ -78,13 +79,9 @@ class ModelReader {
     throw io::ReadError::atLine(fileName_, 0, path + ": " + reason);
   }
 
-  static std::string join(const std::string& path, const char* key) {
-    return path.empty() ? std::string(key) : path + "." + key;
-  }
-
   const Json& member(const Json& object, const char* key, const std::string& path) const {
     const auto it = object.find(key);
-    if (it == object.end()) fail(join(path, key), "missing");
+    if (it == object.end()) fail(settings::joinKey(path, key), "missing");
     return *it;
   }
 
@@ -133,16 +130,18 @@ class ModelReader {
     DhRow row;
     for (DhParameter parameter : kDhParameters) {
       const char* key = fileKey(parameter);
-      row.values[parameter] = toSi(parameter, number(member(value, key, path), join(path, key)));
+      row.values[parameter] =
+          toSi(parameter, number(member(value, key, path), settings::joinKey(path, key)));
     }
     if (value.contains("revolute")) {
       const Json& revolute = value["revolute"];
-      if (!revolute.is_boolean()) fail(join(path, "revolute"), "expected true or false");
+      if (!revolute.is_boolean())
+        fail(settings::joinKey(path, "revolute"), "expected true or false");
       row.revolute = revolute.get<bool>();
     }
-    if (value.contains("label")) row.label = text(value["label"], join(path, "label"));
+    if (value.contains("label")) row.label = text(value["label"], settings::joinKey(path, "label"));
     if (value.contains("free")) {
-      const std::string freePath = join(path, "free");
+      const std::string freePath = settings::joinKey(path, "free");
       const Json& names = array(value["free"], freePath);
       for (std::size_t i = 0; i < names.size(); ++i) {
         row.setFree(freeParameter(names[i], freePath + "[" + std::to_string(i) + "]"), true);
@@ -162,11 +161,12 @@ class ModelReader {
   Sensor readSensor(const Json& value, const std::string& path) const {
     object(value, path);
     Sensor sensor;
-    sensor.name = text(member(value, "name", path), join(path, "name"));
-    sensor.link = linkIndex(member(value, "link", path), join(path, "link"));
-    sensor.position_m = vector3(member(value, "position_m", path), join(path, "position_m"));
+    sensor.name = text(member(value, "name", path), settings::joinKey(path, "name"));
+    sensor.link = linkIndex(member(value, "link", path), settings::joinKey(path, "link"));
+    sensor.position_m =
+        vector3(member(value, "position_m", path), settings::joinKey(path, "position_m"));
     sensor.rotationSensorToLink = rotation(member(value, "rotation_sensor_to_link", path),
-                                           join(path, "rotation_sensor_to_link"));
+                                           settings::joinKey(path, "rotation_sensor_to_link"));
     return sensor;
   }
 
@@ -194,9 +194,10 @@ class ModelReader {
   Marker readMarker(const Json& value, const std::string& path) const {
     object(value, path);
     Marker marker;
-    marker.name = text(member(value, "name", path), join(path, "name"));
-    marker.link = linkIndex(member(value, "link", path), join(path, "link"));
-    marker.position_m = vector3(member(value, "position_m", path), join(path, "position_m"));
+    marker.name = text(member(value, "name", path), settings::joinKey(path, "name"));
+    marker.link = linkIndex(member(value, "link", path), settings::joinKey(path, "link"));
+    marker.position_m =
+        vector3(member(value, "position_m", path), settings::joinKey(path, "position_m"));
     return marker;
   }
 

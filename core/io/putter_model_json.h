@@ -23,8 +23,8 @@ struct PutterModelDocument {
   std::string source;
 };
 
-/// Parses a model file's text (through the strict JSON reader, core/io/json_document.h, which
-/// keeps the keys the format promises to keep). `fileName` only labels errors. Throws
+/// Parses a model file's text (through the strict JSON reader, core/io_internal/json_document.h,
+/// which keeps the keys the format promises to keep). `fileName` only labels errors. Throws
 /// io::ReadError: for a JSON syntax error at its byte offset (0-based), otherwise naming the
 /// key, e.g. "rows[4].d_m: expected a number", "rows[4].d_m: number out of range (1e999)",
 /// "format: expected 'putter-model/1'",

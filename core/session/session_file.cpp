@@ -4,17 +4,21 @@
 #include <cmath>
 #include <iterator>
 #include <utility>
+#include <vector>
 
 #include "core/io/atomic_file.h"
-#include "core/io/json_document.h"
 #include "core/io/read_error.h"
 #include "core/io/text.h"
+#include "core/io_internal/json_document.h"
 
 namespace puttkin::io {
 namespace {
 
 constexpr const char* kFormat = "puttkin-session/1";
 using json::Json;
+
+// A session file is a few hundred bytes per trial; refuse to read a large file given by mistake.
+constexpr std::size_t kMaxSessionFileBytes = std::size_t{16} << 20;
 
 std::string requireString(const Json& object, const std::string& key, const std::string& where,
                           const std::string& file, bool required = true) {
@@ -40,13 +44,13 @@ constexpr std::pair<const char*, estimation::PhaseBoundary> kPhaseKeys[] = {
 estimation::PhaseOverride parsePhaseOverride(const Json& phases, const std::string& where,
                                              const std::string& file) {
   if (!phases.is_object()) throw ReadError::atLine(file, 0, where + "phases: expected an object");
+  std::vector<std::string> keys;
+  for (const auto& entry : kPhaseKeys) keys.emplace_back(entry.first);
+  json::rejectUnknownKeys(phases, where + "phases", keys, file);
   estimation::PhaseOverride parsed;
   for (const auto& [key, value] : phases.items()) {
     const auto known = std::find_if(std::begin(kPhaseKeys), std::end(kPhaseKeys),
                                     [&](const auto& entry) { return key == entry.first; });
-    if (known == std::end(kPhaseKeys)) {
-      throw ReadError::atLine(file, 0, where + "phases." + key + ": unknown boundary");
-    }
     if (!value.is_number()) {
       throw ReadError::atLine(file, 0, where + "phases." + key + ": expected a number (s)");
     }
@@ -73,7 +77,9 @@ Session parseSession(std::string_view text, const std::string& fileName) {
   json::rejectUnknownKeys(
       document, "", {"format", "name", "model", "static_capture", "settings", "trials"}, fileName);
   if (requireString(document, "format", "", fileName) != kFormat) {
-    throw ReadError::atLine(fileName, 0, std::string("format: expected '") + kFormat + "'");
+    throw ReadError::atLine(fileName, 0,
+                            std::string("format: expected '") + kFormat + "', found " +
+                                json::quoted(document["format"]));
   }
   Session session;
   session.name = requireString(document, "name", "", fileName, false);
@@ -115,7 +121,7 @@ Session parseSession(std::string_view text, const std::string& fileName) {
 }
 
 Session loadSession(const std::filesystem::path& path) {
-  Session session = parseSession(readFileBytes(path.string()), path.string());
+  Session session = parseSession(readFileBytes(path.string(), kMaxSessionFileBytes), path.string());
   session.folder = path.parent_path();
   return session;
 }

@@ -37,6 +37,8 @@ struct Session {
 /// Parses a session file's text; relative paths are kept relative. Throws ReadError naming
 /// the key ("trials[2].imu.head: expected a string").
 Session parseSession(std::string_view text, const std::string& fileName);
+/// Reads and parses a session file; `folder` is set to its folder. Throws ReadError, also when
+/// the file cannot be read or is larger than 16 MiB.
 Session loadSession(const std::filesystem::path& path);
 
 /// The session as JSON text; paths written relative to `session.folder` when they lie in it.

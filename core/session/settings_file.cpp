@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "core/io/atomic_file.h"
-#include "core/io/json_document.h"
 #include "core/io/read_error.h"
 #include "core/io/text.h"
+#include "core/io_internal/json_document.h"
 
 namespace puttkin::io {
 namespace {
@@ -57,7 +57,7 @@ class Reader {
       known.push_back(key);
       const auto it = object.find(key);
       if (it == object.end()) continue;
-      const std::string keyPath = json::join(path, key);
+      const std::string keyPath = settings::joinKey(path, key);
       if (const Field* field = analysisSettingsSchema().find(keyPath)) {
         readField(*field, *it);
       } else {

@@ -235,6 +235,22 @@ TEST(PutterModelJson, ANumberBeyondTheDoublesNamesTheFileAndTheKey) {
   }
 }
 
+TEST(PutterModelJson, AnOverflowInsideAMatrixNamesItsRowAndColumn) {
+  std::string text = contentOf(kBladePutterFile);
+  const std::string key = "\"rotation_sensor_to_link\": ";
+  const std::size_t at = text.find(key);
+  ASSERT_NE(at, std::string::npos);
+  // The second row's second entry of the first sensor's matrix.
+  std::size_t entry = text.find('[', text.find('[', text.find('[', at) + 1) + 1);
+  entry = text.find(',', entry) + 1;
+  const std::size_t entryEnd = text.find_first_of(",]", entry);
+  text.replace(entry, entryEnd - entry, " 1e999");
+  const io::ReadError error = test::readErrorOf([&] { parsePutterModel(text, "model.json"); });
+  EXPECT_EQ(error.file(), "model.json");
+  EXPECT_EQ(error.reason(),
+            "sensors[0].rotation_sensor_to_link[1][1]: number out of range (1e999)");
+}
+
 TEST(PutterModelJson, AMissingFileIsAReadError) {
   EXPECT_THROW(loadPutterModel("/nonexistent/putter.json"), io::ReadError);
 }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "core/io/file_format.h"
 #include "core/io/putter_model_json.h"
@@ -64,7 +65,7 @@ TEST(SessionFile, TheSettingsKeyIsOptional) {
 TEST(SessionFile, BadFilesNameTheKey) {
   const std::pair<const char*, const char*> cases[] = {
       {"[]", "expected a JSON object"},
-      {R"({"format": "x"})", "format: expected 'puttkin-session/1'"},
+      {R"({"format": "x"})", "format: expected 'puttkin-session/1', found \"x\""},
       {R"({"format": "puttkin-session/1", "trials": []})", "model: missing"},
       {R"({"format": "puttkin-session/1", "model": "m.json"})", "trials: expected an array"},
       {R"({"format": "puttkin-session/1", "model": "m", "trials": [{"name": "a", "imu": {"head": 3}}]})",
@@ -73,7 +74,8 @@ TEST(SessionFile, BadFilesNameTheKey) {
        "trials[0].name: missing"},
       {"{\"format\": ", "JSON parse error"},
       {R"({"format": "puttkin-session/1", "model": "m", "trials": [{"name": "a", "imu": {"head": "h"}, "phases": {"top": 1}}]})",
-       "trials[0].phases.top: unknown boundary"},
+       "trials[0].phases.top: unknown key (expected address_begin_s, swing_begin_s, top_s, "
+       "impact_s, swing_end_s or finish_end_s)"},
       {R"({"format": "puttkin-session/1", "model": "m", "trials": [{"name": "a", "imu": {"head": "h"}, "phases": {"top_s": "1"}}]})",
        "trials[0].phases.top_s: expected a number (s)"},
       {R"({"format": "puttkin-session/1", "model": "m", "trials": [{"name": "a", "imu": {"head": "h"}, "phases": []}]})",
@@ -172,6 +174,41 @@ TEST(SessionFile, ANumberBeyondTheDoublesNamesTheFileAndTheKey) {
   const io::ReadError syntax =
       test::readErrorOf([] { io::parseSession("{\"format\": oops}", "session.json"); });
   EXPECT_EQ(syntax.byteOffset(), 11u) << "a syntax error keeps its byte offset";
+}
+
+TEST(SessionFile, AnOverflowNamesItsPlaceAfterEarlierArraysAndObjects) {
+  // The index counts the elements before it, containers included.
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"format": "puttkin-session/1", "model": "m", "trials": [{"name": "a", "imu": {"head": "h"}}, {"name": "b", "imu": {"head": "h"}, "phases": {"top_s": 1, "impact_s": -1e999}}]})",
+       "trials[1].phases.impact_s: number out of range (-1e999)"},
+      {R"({"format": "puttkin-session/1", "model": "m", "trials": [[1, [2, 3]], [4, 1e400]]})",
+       "trials[1][1]: number out of range (1e400)"},
+      {"{\"name\": 1000000000000000000000000000000000000000000000000000000000000000000000000000000"
+       "000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+       "000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+       "000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+       "00000000000000000000000000000000000000}",
+       "name: number out of range (1"},
+      {"1e999", "(top level): number out of range (1e999)"},
+  };
+  for (const auto& [text, reason] : cases) {
+    const io::ReadError error = test::readErrorOf([&] { io::parseSession(text, "session.json"); });
+    EXPECT_EQ(error.file(), "session.json");
+    EXPECT_EQ(error.reason().rfind(reason, 0), 0u) << error.reason();
+  }
+}
+
+TEST(SessionFile, ALargeFileIsRefusedBeforeItIsParsed) {
+  const auto path = std::filesystem::temp_directory_path() / "puttkin_large_session.json";
+  {
+    std::ofstream file(path, std::ios::binary);
+    file << "{\"notes\": \"" << std::string(std::size_t{16} << 20, 'x') << "\"}";
+  }
+  const io::ReadError error = test::readErrorOf([&] { io::loadSession(path); });
+  EXPECT_EQ(error.file(), path.string());
+  EXPECT_NE(error.reason().find("larger than the 16777216-byte limit"), std::string::npos)
+      << error.reason();
+  std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 #pragma once
 // The one strict reader of the JSON documents (settings, session, putter model): parsing with
-// the key path of every value known, so that every error names its key. For the .cpp files of
-// the document readers only: no public header includes this one, so nlohmann stays out of
-// the headers of core's API.
+// the key path of every value known, so that every error names its key. An internal header
+// of io and session (core/CMakeLists.txt gives only those two its include root): its
+// interface is nlohmann's JSON type, which stays out of core's public headers.
 //
 // Threads: pure functions; call them from any thread.
 
@@ -22,9 +22,6 @@ using Json = nlohmann::ordered_json;
 /// ("estimation.bounds.beta_rad_s.lower: number out of range (1e999)"); a top level that is
 /// not an object ("(top level): expected a JSON object").
 Json parseObject(std::string_view text, const std::string& fileName);
-
-/// `path` + "." + `key`, or `key` alone for an empty path.
-std::string join(const std::string& path, const std::string& key);
 
 /// "a", "a or b", "a, b or c".
 std::string listText(const std::vector<std::string>& items);
